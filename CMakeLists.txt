@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(magfloor VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(MAGFLOOR_BENCH_DIR ${CMAKE_BINARY_DIR}/bench)
+set(MAGFLOOR_SOURCE_ROOT ${CMAKE_SOURCE_DIR})
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/MagfloorIdl.cmake)
+include(cmake/MagfloorTargets.cmake)
+
+enable_testing()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(services)
+add_subdirectory(tests)
