@@ -1,1 +1,3 @@
 add_subdirectory(config)
+add_subdirectory(translate)
+add_subdirectory(dds)

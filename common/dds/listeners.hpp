@@ -1,0 +1,59 @@
+#pragma once
+// Listeners that turn DDS status callbacks into counters and events. No control work runs here: a listener
+// only counts and posts; the service's own threads read the samples.
+#include <string>
+
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include "common/dds/event_sink.hpp"
+#include "common/dds/health.hpp"
+
+namespace mf::dds {
+
+class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  WriterHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}
+  EntityHealth& health() { return health_; }
+  const EntityHealth& health() const { return health_; }
+
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& status) override;
+  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
+                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& status) override;
+  void on_offered_incompatible_qos(eprosima::fastdds::dds::DataWriter*,
+                                   const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& status) override;
+  void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
+                          const eprosima::fastdds::dds::LivelinessLostStatus& status) override;
+
+ private:
+  std::string topic_;
+  EventSink* events_;
+  EntityHealth health_;
+};
+
+class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  ReaderHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}
+  EntityHealth& health() { return health_; }
+  const EntityHealth& health() const { return health_; }
+
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override;
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::SampleLostStatus& status) override;
+  void on_sample_rejected(eprosima::fastdds::dds::DataReader*,
+                          const eprosima::fastdds::dds::SampleRejectedStatus& status) override;
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
+
+ private:
+  std::string topic_;
+  EventSink* events_;
+  EntityHealth health_;
+};
+
+}  // namespace mf::dds

@@ -1,0 +1,142 @@
+// The DDS contract between real processes: every topic type crosses a process boundary intact, the section
+// filter delivers only the section asked for, and a dead writer is seen as a deadline miss and an mf/events record.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+#include "common/config/stator_limits.hpp"
+#include "common/dds/clock.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "tests/dds/samples.hpp"
+#include "tests/support/process.hpp"
+
+namespace mf::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+mf::dds::ParticipantOptions options(const std::string& name) {
+  mf::dds::ParticipantOptions o;
+  o.domain_id = test_domain_id();
+  o.name = name;
+  return o;
+}
+
+class ContractTest : public ::testing::Test {
+ protected:
+  void TearDown() override { clean_dds_shared_memory(); }
+};
+
+TEST_F(ContractTest, EveryTopicTypeRoundTripsBetweenProcesses) {
+  Process peer({test_bin_path("mf-dds-peer"), "echo", std::to_string(test_domain_id())});
+  ASSERT_TRUE(peer.wait_for_output("echo ready", 10s)) << peer.output();
+  mf::dds::Participant participant(options("test/echo"));
+  int checked = 0;
+  for_each_topic([&]<class PubSubT>(const mf::dds::TopicSpec& spec) {
+    using Data = typename PubSubT::type;
+    std::string echo_name;
+    mf::dds::Writer<PubSubT> writer(participant, spec);
+    mf::dds::Reader<PubSubT> reader(participant, echo_of(spec, echo_name));
+    ASSERT_TRUE(writer.wait_for_readers(1, 5s)) << spec.name;
+    Data sent;
+    fill(sent, 42);
+    Data received;
+    bool got = false;
+    // Best-effort topics may drop a sample before the peer's echo writer has matched us: send until one returns.
+    for (int attempt = 0; attempt < 100 && !got; ++attempt) {
+      writer.write(sent);
+      if (reader.wait_for_data(50ms)) got = reader.take(received);
+    }
+    ASSERT_TRUE(got) << spec.name << " never came back";
+    EXPECT_TRUE(received == sent) << spec.name << " changed on its way through another process";
+    ++checked;
+  });
+  EXPECT_EQ(checked, static_cast<int>(mf::dds::kAllTopics.size()));
+}
+
+TEST_F(ContractTest, SectionFilterDeliversOnlyThatSection) {
+  Process publisher({test_bin_path("mf-dds-peer"), "publish-targets", std::to_string(test_domain_id()), "8"});
+  ASSERT_TRUE(publisher.wait_for_output("publishing", 10s));
+  mf::dds::Participant participant(options("test/filter"));
+  const auto filter = mf::dds::section_filter(mf::dds::kCoilTargetsTopic, 3);
+  mf::dds::Reader<mf::msg::CoilTargetsPubSubType> reader(participant, mf::dds::kCoilTargetsTopic, nullptr, &filter);
+  int received = 0;
+  int other = 0;
+  mf::msg::CoilTargets first;
+  for (int i = 0; i < 200 && !reader.take(first); ++i) reader.wait_for_data(50ms);  // matched and flowing
+  ASSERT_EQ(first.section_id(), 3);
+  const auto until = std::chrono::steady_clock::now() + 1000ms;  // 1000 samples of section 3 are written
+  while (std::chrono::steady_clock::now() < until) {
+    mf::msg::CoilTargets t;
+    if (!reader.wait_for_data(50ms)) continue;
+    while (reader.take(t)) (t.section_id() == 3 ? received : other)++;
+  }
+  // Writer-side filtering over shared memory delivers most, not all, of the 1000 (best effort): see the issue notes.
+  EXPECT_GT(received, 300);
+  EXPECT_EQ(other, 0);
+}
+
+TEST_F(ContractTest, DeadWriterIsADeadlineMissAndAnEventWithinThreePeriods) {
+  const auto domain = std::to_string(test_domain_id());
+  mf::dds::Participant participant(options("test/events"));
+  mf::dds::Reader<mf::msg::EventPubSubType> events(participant, mf::dds::kEventsTopic);
+  Process watcher({test_bin_path("mf-dds-peer"), "watch-targets", domain});
+  Process publisher({test_bin_path("mf-dds-peer"), "publish-targets", domain, "1"});
+  ASSERT_TRUE(watcher.wait_for_output("receiving", 10s)) << watcher.output();
+  std::this_thread::sleep_for(300ms);  // steady streaming
+  mf::msg::Event e;
+  while (events.take(e)) {
+  }  // anything from start-up is not what we measure
+
+  const int64_t killed_ns = mf::dds::wall_ns();
+  const auto killed = std::chrono::steady_clock::now();
+  publisher.signal(SIGKILL);
+  bool seen = false;
+  std::chrono::steady_clock::duration latency{};
+  while (!seen && std::chrono::steady_clock::now() - killed < 2s) {
+    if (!events.wait_for_data(20ms)) continue;
+    while (events.take(e)) {
+      if (e.kind() == mf::msg::EVENT_DEADLINE_MISSED && e.source() == "watcher" && e.stamp().measured_ns() >= killed_ns) {
+        latency = std::chrono::steady_clock::now() - killed;
+        seen = true;
+        EXPECT_EQ(e.topic(), "mf/coil_targets");
+        EXPECT_GE(e.count(), 1u);
+      }
+    }
+  }
+  ASSERT_TRUE(seen) << "no deadline event after the writer died";
+  const auto deadline = 5ms;  // mf.coil_targets.reader in deploy/qos/magfloor_qos.xml
+  EXPECT_LE(latency, 3 * deadline) << "event came "
+                                   << std::chrono::duration_cast<std::chrono::microseconds>(latency).count() << " us after the kill";
+  watcher.signal(SIGTERM);
+  ASSERT_NE(watcher.wait(5s), -1);
+  EXPECT_NE(watcher.output().find("deadline misses: "), std::string::npos);
+  EXPECT_EQ(watcher.output().find("deadline misses: 0\n"), std::string::npos) << watcher.output();
+}
+
+TEST(ContractConstants, ArraySizesMatchTheNamedConstants) {
+  EXPECT_EQ(mf::msg::MAX_COILS_PER_SECTION, mf::config::kMaxCoilsPerSection);
+  EXPECT_EQ(mf::msg::MAX_DRIVES_PER_SECTION, mf::config::kMaxDrivesPerSection);
+  EXPECT_EQ(mf::msg::CoilTargets().current_a().size(), mf::msg::MAX_COILS_PER_SECTION);
+  EXPECT_EQ(mf::msg::CoilFeedback().measured_current_a().size(), mf::msg::MAX_COILS_PER_SECTION);
+  EXPECT_EQ(mf::msg::CoilFeedback().drive_state().size(), mf::msg::MAX_DRIVES_PER_SECTION);
+  EXPECT_EQ(mf::msg::LaserFrame().displacement_m().size(), mf::msg::LASER_HEADS);
+}
+
+TEST(ContractConstants, HighRateTypesAreFixedSize) {
+  // Bounded types have a fixed maximum size: their payloads are preallocated and the 1 kHz path never allocates.
+  EXPECT_TRUE(mf::msg::CameraFramePubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::LaserFramePubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::MoverPosePubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::SimTruthPubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::ReferencePubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::CoilTargetsPubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::CoilFeedbackPubSubType().is_bounded());
+  EXPECT_TRUE(mf::msg::ControllerStatusPubSubType().is_bounded());
+}
+
+}  // namespace
+}  // namespace mf::testing

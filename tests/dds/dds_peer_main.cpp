@@ -1,0 +1,110 @@
+// A helper process for the DDS tests: echoes every contract topic, publishes a stream, or watches one.
+//   mf-dds-peer echo DOMAIN
+//   mf-dds-peer publish-targets DOMAIN [SECTIONS]     CoilTargets at 1 kHz for sections 0..SECTIONS-1
+//   mf-dds-peer watch-targets DOMAIN                  a reader with deadline, reporting on mf/events
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/dds/event_publisher.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "tests/dds/samples.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+struct EchoBase {
+  virtual ~EchoBase() = default;
+  virtual void pump() = 0;
+};
+
+template <class PubSubT>
+struct Echo : EchoBase {
+  Echo(mf::dds::Participant& p, const mf::dds::TopicSpec& spec)
+      : reader(p, spec), writer(p, mf::testing::echo_of(spec, echo_name)) {}
+  void pump() override {
+    typename PubSubT::type sample;
+    while (reader.take(sample)) writer.write(sample);
+  }
+  std::string echo_name;
+  mf::dds::Reader<PubSubT> reader;
+  mf::dds::Writer<PubSubT> writer;
+};
+
+int run_echo(mf::dds::Participant& p) {
+  std::vector<std::unique_ptr<EchoBase>> echoes;
+  mf::testing::for_each_topic([&]<class PubSubT>(const mf::dds::TopicSpec& spec) {
+    echoes.push_back(std::make_unique<Echo<PubSubT>>(p, spec));
+  });
+  std::printf("echo ready\n");
+  std::fflush(stdout);
+  while (!g_stop) {
+    for (auto& e : echoes) e->pump();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return 0;
+}
+
+int run_publish_targets(mf::dds::Participant& p, int sections) {
+  mf::dds::Writer<mf::msg::CoilTargetsPubSubType> writer(p, mf::dds::kCoilTargetsTopic);
+  mf::msg::CoilTargets sample;
+  mf::testing::fill(sample, 0);
+  std::printf("publishing\n");
+  std::fflush(stdout);
+  auto next = std::chrono::steady_clock::now();
+  for (uint64_t cycle = 0; !g_stop; ++cycle) {
+    sample.cycle(cycle);
+    for (int s = 0; s < sections; ++s) {
+      sample.section_id(static_cast<uint16_t>(s));
+      writer.write(sample);
+    }
+    next += std::chrono::milliseconds(1);
+    std::this_thread::sleep_until(next);
+  }
+  return 0;
+}
+
+int run_watch_targets(mf::dds::Participant& p) {
+  mf::dds::EventPublisher events(p, "watcher");
+  mf::dds::Reader<mf::msg::CoilTargetsPubSubType> reader(p, mf::dds::kCoilTargetsTopic, &events);
+  mf::msg::CoilTargets sample;
+  bool first = true;
+  while (!g_stop) {
+    if (reader.wait_for_data(std::chrono::milliseconds(50)) && reader.take_latest(sample) && first) {
+      std::printf("receiving\n");
+      std::fflush(stdout);
+      first = false;
+    }
+  }
+  std::printf("deadline misses: %llu\n", static_cast<unsigned long long>(reader.health().deadline_missed));
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|watch-targets DOMAIN [SECTIONS]\n");
+    return 2;
+  }
+  signal(SIGTERM, on_signal);
+  signal(SIGINT, on_signal);
+  const std::string mode = argv[1];
+  mf::dds::ParticipantOptions options;
+  options.domain_id = static_cast<uint32_t>(std::atoi(argv[2]));
+  options.name = "peer/" + mode;
+  mf::dds::Participant participant(options);
+  if (mode == "echo") return run_echo(participant);
+  if (mode == "publish-targets") return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);
+  if (mode == "watch-targets") return run_watch_targets(participant);
+  std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
+  return 2;
+}

@@ -1,0 +1,4 @@
+add_library(magfloor_test_support STATIC process.cpp)
+target_include_directories(magfloor_test_support PUBLIC ${MAGFLOOR_SOURCE_ROOT})
+target_compile_definitions(magfloor_test_support PUBLIC
+  MAGFLOOR_BIN_DIR="${CMAKE_BINARY_DIR}/bin" MAGFLOOR_TEST_BIN_DIR="${CMAKE_BINARY_DIR}/tests")

@@ -1,0 +1,45 @@
+#pragma once
+// A child process for multi-process tests: spawned with arguments, stdout captured to a file, stopped and reaped
+// on destruction (SIGTERM, then SIGKILL) so that no test leaves a process behind.
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace mf::testing {
+
+class Process {
+ public:
+  explicit Process(std::vector<std::string> argv);
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  bool running();
+  void signal(int sig);
+  // Waits for exit; returns the exit status (as from waitpid), or -1 on timeout.
+  int wait(std::chrono::milliseconds timeout);
+  // Everything the process printed on stdout and stderr so far.
+  std::string output() const;
+  // Waits until the output contains `text`; false on timeout.
+  bool wait_for_output(const std::string& text, std::chrono::milliseconds timeout) const;
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool reaped_ = false;
+  std::string log_path_;
+};
+
+// A DDS domain id for this test process, so that tests running side by side do not see each other.
+unsigned test_domain_id();
+
+// Removes shared-memory segments left by killed Fast DDS processes.
+void clean_dds_shared_memory();
+
+std::string bin_path(const std::string& name);       // build/bin/<name>
+std::string test_bin_path(const std::string& name);  // build/tests/<name>
+
+}  // namespace mf::testing
