@@ -1,3 +1,6 @@
 add_subdirectory(config)
+add_subdirectory(status)
 add_subdirectory(translate)
 add_subdirectory(dds)
+add_subdirectory(service)
+add_subdirectory(launch)

@@ -1,0 +1,3 @@
+add_subdirectory(supervisor)
+add_subdirectory(launcher)
+add_subdirectory(magfloorctl)

@@ -1,4 +1,4 @@
-protobuf_generate_cpp(CONFIG_PROTO_SRCS CONFIG_PROTO_HDRS magfloor_config.proto)
+protobuf_generate_cpp(CONFIG_PROTO_SRCS CONFIG_PROTO_HDRS magfloor_config.proto topic_table.proto)
 # Generated into the build tree at common/config/ so that "common/config/magfloor_config.pb.h" resolves.
 add_library(magfloor_config_proto STATIC ${CONFIG_PROTO_SRCS})
 target_link_libraries(magfloor_config_proto PUBLIC protobuf::libprotobuf)

@@ -9,6 +9,7 @@
       <transport_descriptor>
         <transport_id>magfloor_shm</transport_id>
         <type>SHM</type>
+        <segment_size>4194304</segment_size>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>magfloor_udp_loopback</transport_id>

@@ -1,11 +1,10 @@
 #include "tests/support/process.hpp"
 
+#include "common/launch/spawn.hpp"
+
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fcntl.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -13,24 +12,12 @@
 #include <stdexcept>
 #include <thread>
 
-extern char** environ;
-
 namespace mf::testing {
 
 Process::Process(std::vector<std::string> argv) {
   static int counter = 0;
   log_path_ = "/tmp/mf_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".log";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
+  pid_ = mf::launch::spawn_process(argv, {log_path_, false});
 }
 
 Process::~Process() {
@@ -56,11 +43,11 @@ void Process::signal(int sig) {
 }
 
 int Process::wait(std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (running()) {
-    if (std::chrono::steady_clock::now() > until) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  if (reaped_) return status_;
+  const auto status = mf::launch::wait_for_exit(pid_, timeout);
+  if (!status) return -1;
+  reaped_ = true;
+  status_ = *status;
   return status_;
 }
 

@@ -1,0 +1,1 @@
+magfloor_benchmark(dds_bench SOURCES dds_bench.cpp DEPS magfloor_dds)

@@ -1,0 +1,2 @@
+magfloor_library(magfloor_launch SOURCES launch_plan.cpp spawn.cpp DEPS magfloor_config_proto)
+magfloor_gtest(launch_test SOURCES tests/launch_plan_test.cpp DEPS magfloor_launch magfloor_config)

@@ -1,0 +1,239 @@
+#include "common/service/runtime.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "commandPubSubTypes.h"
+#include "common/dds/clock.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/service/fastdds_log.hpp"
+#include "common/translate/text.hpp"
+#include "systemPubSubTypes.h"
+
+namespace mf::service {
+
+namespace {
+
+mf::msg::Lifecycle to_msg(Lifecycle s) {
+  switch (s) {
+    case Lifecycle::kConfigured: return mf::msg::LIFECYCLE_CONFIGURED;
+    case Lifecycle::kActive: return mf::msg::LIFECYCLE_ACTIVE;
+    case Lifecycle::kFault: return mf::msg::LIFECYCLE_FAULT;
+    case Lifecycle::kStopping: return mf::msg::LIFECYCLE_STOPPING;
+  }
+  return mf::msg::LIFECYCLE_FAULT;
+}
+
+std::string hostname() {
+  char buf[256] = {};
+  gethostname(buf, sizeof(buf) - 1);
+  return buf;
+}
+
+// Blocks SIGINT/SIGTERM in this and every later thread (DDS's included); one thread takes them with sigwait.
+sigset_t block_stop_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  return set;
+}
+
+bool is_for(const mf::msg::Command& c, const std::string& service) {
+  return c.target_service() == "*" || c.target_service() == service;
+}
+
+}  // namespace
+
+struct Runtime::Impl {
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::thread signal_thread;
+  std::thread command_thread;
+  std::unique_ptr<mf::dds::Writer<mf::msg::ServiceStatePubSubType>> state_writer;
+  std::unique_ptr<mf::dds::Reader<mf::msg::CommandPubSubType>> command_reader;
+  std::unique_ptr<mf::dds::Writer<mf::msg::CommandReplyPubSubType>> reply_writer;
+  std::function<CommandResult(const mf::msg::Command&)> handler;
+  mf::msg::ServiceState state_msg;
+};
+
+Runtime::~Runtime() {
+  request_stop();
+  if (impl_ && impl_->command_thread.joinable()) impl_->command_thread.join();
+  if (impl_ && impl_->signal_thread.joinable()) {
+    pthread_kill(impl_->signal_thread.native_handle(), SIGTERM);
+    impl_->signal_thread.join();
+  }
+  if (impl_ && impl_->state_writer) impl_->state_writer->dispose(impl_->state_msg);
+  events_.reset();
+  impl_.reset();
+  participant_.reset();
+}
+
+void Runtime::request_stop() {
+  stop_ = true;
+  if (impl_) impl_->cv.notify_all();
+}
+
+bool Runtime::wait_for_stop(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(impl_->mutex);
+  return impl_->cv.wait_for(lock, timeout, [this] { return stop_.load(); });
+}
+
+void Runtime::on_command(std::function<CommandResult(const mf::msg::Command&)> handler) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->handler = std::move(handler);
+}
+
+void Runtime::set_state(Lifecycle state, const std::string& detail) {
+  state_ = state;
+  auto& m = impl_->state_msg;
+  m.state(to_msg(state));
+  m.detail(mf::translate::bounded(detail, 160));
+  const int64_t now = mf::dds::wall_ns();
+  m.stamp().measured_ns(now);
+  m.stamp().published_ns(now);
+  impl_->state_writer->write(m);
+}
+
+int Runtime::main(int argc, char** argv, const std::string& service_name,
+                  const std::function<void(CLI::App&)>& add_options, const std::function<int(Runtime&)>& body) {
+  ServiceOptions opt;
+  CLI::App app{"MagFloor " + service_name + " service"};
+  app.add_option("--installation", opt.installation, "installation name in deploy/config/")->capture_default_str();
+  app.add_option("--config", opt.config_file, "installation file (overrides --installation)");
+  app.add_option("--log-level", opt.log_level, "trace, debug, info, warn, error")->capture_default_str();
+  app.add_option("--domain", opt.domain, "DDS domain id (overrides the installation's)");
+  app.add_option("--qos", opt.qos_file, "Fast DDS XML profiles file");
+  app.add_option("--dds-profile", opt.dds_profile, "participant profile (overrides the installation's)");
+  app.add_option("--discovery-server", opt.discovery_server, "ip:port of a Fast DDS discovery server");
+  app.add_option("--instance", opt.instance, "instance name shown in mf/service/state and events");
+  if (add_options) add_options(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  const auto level = spdlog::level::from_str(opt.log_level);
+  if (level == spdlog::level::off && opt.log_level != "off") {
+    std::fprintf(stderr, "%s: --log-level '%s' is not one of trace, debug, info, warn, error, off\n",
+                 service_name.c_str(), opt.log_level.c_str());
+    return 2;
+  }
+  std::unique_ptr<Runtime> rt(new Runtime());
+  rt->service_ = service_name;
+  rt->instance_ = opt.instance.empty() ? service_name : opt.instance;
+  auto logger = spdlog::stderr_color_mt(rt->instance_);
+  logger->set_pattern("%H:%M:%S.%e %^%-5l%$ [%n] %v");
+  logger->set_level(level);
+  spdlog::set_default_logger(logger);
+
+  try {
+    rt->config_file_ = opt.config_file.empty()
+                           ? mf::config::find_installation(opt.installation, mf::config::default_config_dirs()).string()
+                           : opt.config_file;
+    rt->installation_ = mf::config::load_installation_file(rt->config_file_);
+  } catch (const mf::config::ConfigError& e) {
+    spdlog::error("configuration refused, nothing started: {}", e.what());
+    return 2;
+  }
+
+  const sigset_t stop_signals = block_stop_signals();
+  route_fastdds_log_to_spdlog();
+  try {
+    rt->impl_ = std::make_unique<Impl>();
+    const auto& net = rt->installation_.network();
+    mf::dds::ParticipantOptions popt;
+    popt.domain_id = opt.domain.value_or(net.domain_id());
+    popt.profile = opt.dds_profile.empty() ? net.participant_profile() : opt.dds_profile;
+    popt.qos_file = opt.qos_file;
+    popt.name = rt->instance_;
+    popt.discovery_server = opt.discovery_server.empty() ? net.discovery_server() : opt.discovery_server;
+    rt->participant_ = std::make_unique<mf::dds::Participant>(popt);
+    rt->events_ = std::make_unique<mf::dds::EventPublisher>(*rt->participant_, rt->instance_);
+    auto& impl = *rt->impl_;
+    impl.state_writer = std::make_unique<mf::dds::Writer<mf::msg::ServiceStatePubSubType>>(*rt->participant_,
+                                                                                            mf::dds::kServiceStateTopic);
+    impl.command_reader = std::make_unique<mf::dds::Reader<mf::msg::CommandPubSubType>>(
+        *rt->participant_, mf::dds::kCommandTopic, rt->events_.get());
+    impl.reply_writer = std::make_unique<mf::dds::Writer<mf::msg::CommandReplyPubSubType>>(*rt->participant_,
+                                                                                            mf::dds::kCommandReplyTopic);
+    impl.state_msg.instance(mf::translate::bounded(rt->instance_, 48));
+    impl.state_msg.service(mf::translate::bounded(service_name, 32));
+    impl.state_msg.installation(mf::translate::bounded(rt->installation_.name(), 64));
+    impl.state_msg.host(mf::translate::bounded(hostname(), 64));
+    impl.state_msg.pid(static_cast<int32_t>(getpid()));
+    spdlog::info("{} on DDS domain {} ({}), installation {} from {}", rt->instance_, popt.domain_id, popt.profile,
+                 rt->installation_.name(), rt->config_file_);
+  } catch (const std::exception& e) {
+    spdlog::error("DDS set-up failed, nothing started: {}", e.what());
+    return 1;
+  }
+
+  Runtime* self = rt.get();
+  rt->impl_->signal_thread = std::thread([self, stop_signals] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    if (!self->stop_requested()) spdlog::info("signal {} received, stopping", sig);
+    self->request_stop();
+  });
+  rt->impl_->command_thread = std::thread([self] {
+    auto& impl = *self->impl_;
+    mf::msg::Command cmd;
+    while (!self->stop_requested()) {
+      if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(100))) continue;
+      while (impl.command_reader->take(cmd)) {
+        if (!is_for(cmd, self->service_)) continue;
+        CommandResult result{true, self->instance_ + " alive"};
+        if (cmd.kind() != mf::msg::CMD_PING) {
+          std::function<CommandResult(const mf::msg::Command&)> handler;
+          {
+            std::lock_guard lock(impl.mutex);
+            handler = impl.handler;
+          }
+          if (!handler) {
+            if (cmd.target_service() == "*") continue;  // a broadcast this service has nothing to do with
+            result = {false, self->instance_ + " does not handle this command"};
+          } else {
+            result = handler(cmd);
+          }
+        }
+        mf::msg::CommandReply reply;
+        reply.request_id(cmd.request_id());
+        reply.sender(cmd.sender());
+        reply.responder(mf::translate::bounded(self->instance_, 48));
+        reply.accepted(result.accepted);
+        reply.message(mf::translate::bounded(result.message, 256));
+        const int64_t now = mf::dds::wall_ns();
+        reply.stamp().measured_ns(now);
+        reply.stamp().published_ns(now);
+        impl.reply_writer->write(reply);
+      }
+    }
+  });
+
+  int code = 0;
+  try {
+    code = body(*rt);
+  } catch (const std::exception& e) {
+    spdlog::error("stopped by an error: {}", e.what());
+    code = 1;
+  }
+  rt->set_state(Lifecycle::kStopping, "stopping");
+  spdlog::info("{} stopped", rt->instance_);
+  return code;
+}
+
+}  // namespace mf::service

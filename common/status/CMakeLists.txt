@@ -1,0 +1,2 @@
+magfloor_library(magfloor_status SOURCES system_status.cpp DEPS nlohmann_json::nlohmann_json fmt::fmt)
+magfloor_gtest(status_test SOURCES tests/system_status_test.cpp DEPS magfloor_status)

@@ -1,0 +1,128 @@
+// magfloor-launch (./magfloor up): starts every service of an installation as local processes on this machine,
+// prints where to look, and stops them all in reverse order on Ctrl-C or SIGTERM. If any service dies, the
+// others are stopped too: a floor with a missing process is not left running.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "common/config/loader.hpp"
+#include "common/launch/launch_plan.hpp"
+#include "common/launch/spawn.hpp"
+
+namespace {
+
+volatile sig_atomic_t g_stop_signal = 0;
+void on_signal(int sig) { g_stop_signal = sig; }
+
+std::string own_dir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? "." : exe.parent_path().string();
+}
+
+struct Running {
+  mf::launch::ProcessSpec spec;
+  pid_t pid;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string installation = "prototype64-camera";
+  std::string config_file;
+  std::string root;
+  std::string bin_dir = own_dir();
+  std::string log_level = "info";
+  std::optional<uint32_t> domain;
+  CLI::App app{"Start a MagFloor installation locally, on the simulated plant"};
+  app.add_option("--installation", installation, "installation name in deploy/config/")->capture_default_str();
+  app.add_option("--config", config_file, "installation file (overrides --installation)");
+  app.add_option("--domain", domain, "DDS domain id (overrides the installation's)");
+  app.add_option("--log-level", log_level, "log level of every service")->capture_default_str();
+  app.add_option("--root", root, "MagFloor source tree (for deploy/config)");
+  app.add_option("--bin-dir", bin_dir, "where the service executables are")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  mf::config::Installation inst;
+  try {
+    if (config_file.empty()) {
+      auto dirs = mf::config::default_config_dirs();
+      if (!root.empty()) dirs.insert(dirs.begin(), std::filesystem::path(root) / "deploy" / "config");
+      config_file = std::filesystem::absolute(mf::config::find_installation(installation, dirs)).string();
+    }
+    inst = mf::config::load_installation_file(config_file);
+  } catch (const mf::config::ConfigError& e) {
+    std::fprintf(stderr, "magfloor up: configuration refused, nothing started: %s\n", e.what());
+    return 2;
+  }
+  const uint32_t domain_id = domain.value_or(inst.network().domain_id());
+  const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level});
+
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  std::vector<Running> running;
+  std::vector<std::string> not_built;
+  for (const auto& spec : plan) {
+    const std::string exe = bin_dir + "/" + spec.executable;
+    if (access(exe.c_str(), X_OK) != 0) {
+      not_built.push_back(spec.instance);
+      continue;
+    }
+    std::vector<std::string> args{exe};
+    args.insert(args.end(), spec.args.begin(), spec.args.end());
+    try {
+      running.push_back({spec, mf::launch::spawn_process(args, {"", true})});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "magfloor up: %s\n", e.what());
+      g_stop_signal = SIGTERM;
+      break;
+    }
+  }
+
+  std::printf("MagFloor %s up on DDS domain %u (%s)\n", inst.name().c_str(), domain_id, config_file.c_str());
+  for (const auto& r : running) std::printf("  %-16s pid %d\n", r.spec.instance.c_str(), r.pid);
+  if (!not_built.empty()) {
+    std::string list;
+    for (const auto& n : not_built) list += (list.empty() ? "" : ", ") + n;
+    std::printf("  not part of this build yet: %s\n", list.c_str());
+  }
+  std::printf("look:  ./magfloor ctl status --watch     events: ./magfloor ctl events --follow\n");
+  std::printf("stop:  Ctrl-C (or SIGTERM to pid %d)\n", getpid());
+  std::fflush(stdout);
+
+  int exit_code = 0;
+  while (!g_stop_signal) {
+    for (auto it = running.begin(); it != running.end(); ++it) {
+      if (auto status = mf::launch::wait_for_exit(it->pid, std::chrono::milliseconds(0))) {
+        std::fprintf(stderr, "magfloor up: %s (pid %d) %s; stopping the others\n", it->spec.instance.c_str(), it->pid,
+                     mf::launch::describe_exit(*status).c_str());
+        running.erase(it);
+        exit_code = 1;
+        g_stop_signal = SIGTERM;
+        break;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+
+  std::printf("stopping %zu services\n", running.size());
+  std::fflush(stdout);
+  for (auto it = running.rbegin(); it != running.rend(); ++it) {
+    const int status = mf::launch::stop_process(it->pid, std::chrono::milliseconds(5000));
+    const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!clean) {
+      std::fprintf(stderr, "magfloor up: %s %s\n", it->spec.instance.c_str(), mf::launch::describe_exit(status).c_str());
+      exit_code = 1;
+    }
+  }
+  std::printf("all stopped\n");
+  return exit_code;
+}

@@ -1,0 +1,1 @@
+magfloor_service(magfloorctl SOURCES main.cpp DEPS magfloor_service magfloor_translate CLI11::CLI11)

@@ -1,0 +1,1 @@
+magfloor_service(magfloor-supervisor SOURCES main.cpp DEPS magfloor_service magfloor_translate)

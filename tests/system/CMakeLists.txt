@@ -1,0 +1,3 @@
+magfloor_gtest(system_up_test SOURCES up_test.cpp
+  DEPS magfloor_test_support nlohmann_json::nlohmann_json LABELS system TIMEOUT 240)
+add_dependencies(system_up_test magfloor-launch magfloor-supervisor magfloorctl)

@@ -1,0 +1,125 @@
+// ./magfloor up and magfloorctl as a user meets them: real processes, real DDS.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.hpp"
+
+namespace mf::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string domain() { return std::to_string(test_domain_id()); }
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+Result run(std::vector<std::string> argv, std::chrono::milliseconds timeout = 20s) {
+  Process p(std::move(argv));
+  const int status = p.wait(timeout);
+  EXPECT_NE(status, -1) << "did not finish: " << p.output();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
+}
+
+Result ctl(std::vector<std::string> args) {
+  std::vector<std::string> argv{bin_path("magfloorctl")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.insert(argv.end(), {"--domain", domain()});
+  return run(argv);
+}
+
+class UpTest : public ::testing::Test {
+ protected:
+  void TearDown() override { clean_dds_shared_memory(); }
+};
+
+TEST_F(UpTest, StatusWithoutASystemSaysSoAndFails) {
+  const auto r = ctl({"status", "--timeout", "1"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no MagFloor system answered on DDS domain " + domain() + " within 1.0 s"), std::string::npos)
+      << r.output;
+}
+
+TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
+  Process up({bin_path("magfloor-launch"), "--installation", "prototype64-camera", "--domain", domain()});
+  ASSERT_TRUE(up.wait_for_output("MagFloor prototype64-camera up on DDS domain " + domain(), 10s)) << up.output();
+  std::smatch m;
+  const std::string banner = up.output();
+  ASSERT_TRUE(std::regex_search(banner, m, std::regex(R"(supervisor\s+pid (\d+))"))) << banner;
+  const pid_t supervisor = std::stoi(m[1].str());
+
+  const auto text = ctl({"status"});
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("installation prototype64-camera: 1 section, 64 coils"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("movers: none reporting"), std::string::npos) << text.output;
+
+  const auto json = ctl({"status", "--json"});
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const auto line = json.output.substr(json.output.find('{'));
+  const auto j = nlohmann::json::parse(line.substr(0, line.find('\n')));
+  EXPECT_EQ(j["installation"]["name"], "prototype64-camera");
+  EXPECT_EQ(j["installation"]["coils"], 64);
+  ASSERT_FALSE(j["services"].empty());
+  EXPECT_EQ(j["services"][0]["instance"], "supervisor");
+  EXPECT_EQ(j["services"][0]["state"], "active");
+  EXPECT_EQ(j["services"][0]["pid"], supervisor);
+
+  const auto ping = ctl({"ping", "--timeout", "1.5"});
+  EXPECT_EQ(ping.exit_code, 0) << ping.output;
+  EXPECT_NE(ping.output.find("supervisor alive"), std::string::npos) << ping.output;
+
+  up.signal(SIGTERM);
+  const int status = up.wait(15s);
+  ASSERT_NE(status, -1) << up.output();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << up.output();
+  EXPECT_NE(up.output().find("all stopped"), std::string::npos);
+  EXPECT_NE(::kill(supervisor, 0), 0) << "the supervisor outlived the launcher";
+
+  const auto after = ctl({"status", "--timeout", "1"});
+  EXPECT_EQ(after.exit_code, 1) << after.output;
+}
+
+TEST_F(UpTest, ADeadServiceStopsTheRestAndFails) {
+  Process up({bin_path("magfloor-launch"), "--domain", domain()});
+  ASSERT_TRUE(up.wait_for_output("look:", 10s)) << up.output();
+  std::smatch m;
+  const std::string banner = up.output();
+  ASSERT_TRUE(std::regex_search(banner, m, std::regex(R"(supervisor\s+pid (\d+))")));
+  ::kill(std::stoi(m[1].str()), SIGKILL);
+  const int status = up.wait(15s);
+  ASSERT_NE(status, -1);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << up.output();
+  EXPECT_NE(up.output().find("supervisor (pid " + m[1].str() + ") killed by signal 9"), std::string::npos) << up.output();
+}
+
+TEST_F(UpTest, ABrokenConfigStartsNothing) {
+  const std::string file = "/tmp/mf_up_test_broken_" + domain() + ".textproto";
+  std::ofstream(file) << "name: \"broken\"\nstator { sections { id: 0 rows: 0 cols: 8 } }\n";
+  const auto r = run({bin_path("magfloor-launch"), "--config", file, "--domain", domain()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("configuration refused, nothing started: " + file + ":2:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stator.sections[0].rows"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("pid"), std::string::npos) << "something was started: " << r.output;
+  std::remove(file.c_str());
+}
+
+TEST_F(UpTest, ServiceRefusesABadConfigAndABadLogLevel) {
+  const auto bad_config = run({bin_path("magfloor-supervisor"), "--installation", "no-such-floor"});
+  EXPECT_EQ(bad_config.exit_code, 2);
+  EXPECT_NE(bad_config.output.find("no-such-floor: no such installation"), std::string::npos) << bad_config.output;
+  const auto bad_level = run({bin_path("magfloor-supervisor"), "--log-level", "loud"});
+  EXPECT_EQ(bad_level.exit_code, 2);
+  EXPECT_NE(bad_level.output.find("--log-level 'loud'"), std::string::npos) << bad_level.output;
+}
+
+}  // namespace
+}  // namespace mf::testing
