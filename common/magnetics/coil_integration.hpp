@@ -26,9 +26,10 @@ struct CoilWinding {
 };
 
 // Quadrature resolution: points across the winding (in s), along each side, and per depth sub-interval.
+// The default changes a wrench by under 0.5 % when refined, down to a 1 mm gap near the array's edge.
 struct MeshResolution {
-  int across = 4;
-  int along = 8;
+  int across = 6;
+  int along = 10;
   int depth_per_interval = 3;
   int depth_intervals = 6;
 

@@ -191,6 +191,8 @@ Wrench WrenchTable::lookup(const CoilInMover& coil) const {
 
 std::filesystem::path magnetics_cache_dir() {
   if (const char* env = std::getenv("MAGFLOOR_CACHE_DIR"); env && *env) return env;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "magfloor";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "magfloor";
   return std::filesystem::path(MAGFLOOR_SOURCE_ROOT) / ".cache";
 }
 

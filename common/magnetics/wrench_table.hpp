@@ -65,7 +65,8 @@ class WrenchTable {
   std::vector<float> data_;
 };
 
-// $MAGFLOOR_CACHE_DIR, else .cache/ in the source tree: where generated magnetics data lives.
+// Where generated magnetics data lives: $MAGFLOOR_CACHE_DIR, else $XDG_CACHE_HOME/magfloor or ~/.cache/magfloor
+// (shared by every checkout on the machine), else .cache/ in the source tree.
 std::filesystem::path magnetics_cache_dir();
 std::filesystem::path default_table_path(uint64_t fingerprint);
 

@@ -1,0 +1,28 @@
+#pragma once
+// Fitting the harmonic model (thesis §2.4) to the ground-truth wrench table by least squares, reproducibly: the
+// same table gives the same coefficients. The fit uses the aligned (zero relative yaw) slices of the table.
+#include <string>
+#include <vector>
+
+#include "common/magnetics/harmonic_model.hpp"
+#include "common/magnetics/wrench_table.hpp"
+
+namespace mf::magnetics {
+
+struct FitOptions {
+  double center_half_width_m = 0.1143;  // U0 = 2.25 tau: inside, eq. 2.8 holds to within a few per cent
+  double edge_end_m = 0.240;
+  int fit_cz_count = 11;                // table cz samples used (0.5 to 10.5 mm)
+};
+
+HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double center_of_mass_z_m,
+                                        const FitOptions& options);
+
+// RMS error of the model against the table as a percentage of each component's peak, by region.
+struct FitErrorRow {
+  std::string region;     // "center", "edge", "corner", or "yaw 15 deg" (all regions)
+  double rms_pct[6];      // Fx Fy Fz Tx Ty Tz
+};
+std::vector<FitErrorRow> fit_errors(const HarmonicModel& model, const WrenchTable& table, int cz_count);
+
+}  // namespace mf::magnetics
