@@ -26,11 +26,16 @@ class VectorRamp {
     a_ = acceleration;
     ts_ = ts;
   }
-  // Starts from rest at `position` (the current reference).
-  void reset(const Vec& position) {
+  // Starts at `position` (the current reference), at rest or moving with `velocity`.
+  void reset(const Vec& position, const Vec& velocity = Vec::Zero()) {
     position_ = position;
     goal_ = position;
-    velocity_.setZero();
+    velocity_ = velocity;
+  }
+  // Where the ramp comes to rest if it decelerates from now on (eq. A.3 along the velocity).
+  Vec stopping_point() const {
+    const double v = velocity_.norm();
+    return v > 0 ? Vec(position_ + velocity_ / v * (v * v / (2 * a_))) : position_;
   }
   // A new end goal; the velocity carries over (eq. A.5 turns it towards the new goal).
   void set_goal(const Vec& goal) { goal_ = goal; }

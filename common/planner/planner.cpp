@@ -1,0 +1,331 @@
+#include "common/planner/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace mf::planner {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+Eigen::Matrix<double, 1, 1> scalar(double v) { return Eigen::Matrix<double, 1, 1>(v); }
+
+}  // namespace
+
+const char* mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kIdle: return "idle";
+    case Mode::kMoving: return "moving";
+    case Mode::kShape: return "shape";
+    case Mode::kApproach: return "approaching";
+    case Mode::kPlaying: return "playing";
+  }
+  return "?";
+}
+
+void Planner::configure(const PlannerConfig& c) {
+  config_ = c;
+  xy_.set_limits(c.xy_speed_m_per_s, c.xy_acceleration_m_per_s2, c.step_s);
+  single_[0].set_limits(c.z_speed_m_per_s, c.z_acceleration_m_per_s2, c.step_s);
+  for (int i = 1; i < 4; ++i) single_[i].set_limits(c.rotation_speed_rad_per_s, c.rotation_acceleration_rad_per_s2, c.step_s);
+}
+
+void Planner::reset(const Vector6& pose) {
+  out_.position = pose;
+  out_.velocity.setZero();
+  out_.feedforward.setZero();
+  out_.mode = Mode::kIdle;
+  out_.log_run = false;
+  xy_.reset(pose.head<2>());
+  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(pose[2 + i]));
+  ramping_ = false;
+}
+
+Verdict Planner::check_pose(const Vector6& p) const {
+  if (!p.allFinite()) return {false, "the goal is not a finite number"};
+  if (std::abs(p[kX]) > config_.travel_x_m || std::abs(p[kY]) > config_.travel_y_m)
+    return {false, fmt::format("x {:.1f} mm, y {:.1f} mm puts the mover's edge past the stator's edge (allowed |x| <= "
+                               "{:.1f} mm, |y| <= {:.1f} mm)",
+                               p[kX] * 1e3, p[kY] * 1e3, config_.travel_x_m * 1e3, config_.travel_y_m * 1e3)};
+  if (p[kZ] < config_.z_min_m || p[kZ] > config_.z_max_m)
+    return {false, fmt::format("z {:.2f} mm is outside the levitation range {:.1f} to {:.1f} mm", p[kZ] * 1e3,
+                               config_.z_min_m * 1e3, config_.z_max_m * 1e3)};
+  if (std::abs(p[kAlpha]) > config_.tilt_max_rad || std::abs(p[kBeta]) > config_.tilt_max_rad)
+    return {false, fmt::format("roll {:.2f} deg / pitch {:.2f} deg exceeds +-{:.2f} deg", p[kAlpha] * kRadToDeg,
+                               p[kBeta] * kRadToDeg, config_.tilt_max_rad * kRadToDeg)};
+  return {true, ""};
+}
+
+Verdict Planner::check_box(double x0, double x1, double y0, double y1) const {
+  const double xl = std::min(x0, x1), xh = std::max(x0, x1), yl = std::min(y0, y1), yh = std::max(y0, y1);
+  const double tx = config_.travel_x_m, ty = config_.travel_y_m;
+  if (xl < -tx || xh > tx || yl < -ty || yh > ty)
+    return {false, fmt::format("the path spans x {:.1f} to {:.1f} mm, y {:.1f} to {:.1f} mm: past the stator's edge "
+                               "(allowed |x| <= {:.1f} mm, |y| <= {:.1f} mm)",
+                               xl * 1e3, xh * 1e3, yl * 1e3, yh * 1e3, tx * 1e3, ty * 1e3)};
+  return {true, ""};
+}
+
+void Planner::begin_ramps_to(const Vector6& target, const std::array<bool, 6>& mask) {
+  // The x-y pair moves together (Appendix A); each axis of the pair not named keeps its reference.
+  if (mask[kX] || mask[kY]) {
+    Eigen::Vector2d g = xy_.goal();
+    if (mask[kX]) g.x() = target[kX];
+    if (mask[kY]) g.y() = target[kY];
+    if ((g - out_.position.head<2>()).norm() <= config_.max_step_m && xy_.velocity().isZero()) {
+      out_.position.head<2>() = g;  // a step (§3.2)
+      xy_.reset(g);
+    } else {
+      xy_.set_goal(g);
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    const int a = 2 + i;
+    if (!mask[a]) continue;
+    const double limit = a == kZ ? config_.max_step_m : config_.max_step_rad;
+    if (std::abs(target[a] - out_.position[a]) <= limit && single_[i].velocity().isZero()) {
+      out_.position[a] = target[a];
+      single_[i].reset(scalar(target[a]));
+    } else {
+      single_[i].set_goal(scalar(target[a]));
+    }
+  }
+  ramping_ = true;
+}
+
+void Planner::step_ramps() {
+  bool arrived = true;
+  const auto s = xy_.step();
+  out_.position.head<2>() = s.position;
+  out_.velocity.head<2>() = s.velocity;
+  arrived &= s.arrived;
+  for (int i = 0; i < 4; ++i) {
+    const auto r = single_[i].step();
+    out_.position[2 + i] = r.position[0];
+    out_.velocity[2 + i] = r.velocity[0];
+    arrived &= r.arrived;
+  }
+  if (arrived) ramping_ = false;
+}
+
+Verdict Planner::goal(const Vector6& target, const std::array<bool, 6>& mask) {
+  if (out_.mode == Mode::kShape || out_.mode == Mode::kPlaying || out_.mode == Mode::kApproach)
+    return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
+  Vector6 full = out_.position;
+  for (int a = 0; a < 6; ++a)
+    if (mask[a]) full[a] = target[a];
+  if (auto v = check_pose(full); !v.accepted) return v;
+  begin_ramps_to(full, mask);
+  out_.mode = Mode::kMoving;
+  return {true, "moving"};
+}
+
+Verdict Planner::shape(const ShapeRequest& r, bool record) {
+  if (out_.mode != Mode::kIdle) return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
+  if (!(r.speed_m_per_s > 0) || !(r.acceleration_m_per_s2 > 0) || r.loops < 1)
+    return {false, "a shape needs a positive speed and acceleration and at least one loop"};
+  const double x0 = out_.position[kX], y0 = out_.position[kY];
+  ellipse_.reset();
+  eight_.reset();
+  corners_.clear();
+  ShapeSpec spec;
+  spec.start_m = {x0, y0};
+  spec.radius_x_m = r.radius_x_m;
+  spec.radius_y_m = r.radius_y_m;
+  spec.max_speed_m_per_s = r.speed_m_per_s;
+  spec.acceleration_m_per_s2 = r.acceleration_m_per_s2;
+  spec.loops = r.loops;
+  double duration = 0;
+  if (r.kind == ShapeRequest::kRectangle) {
+    if (r.width_m == 0 || r.height_m == 0) return {false, "a rectangle needs a width and a height"};
+    if (auto v = check_box(x0, x0 + r.width_m, y0, y0 + r.height_m); !v.accepted) return v;
+    for (int l = 0; l < r.loops; ++l) {
+      corners_.push_back({x0 + r.width_m, y0});
+      corners_.push_back({x0 + r.width_m, y0 + r.height_m});
+      corners_.push_back({x0, y0 + r.height_m});
+      corners_.push_back({x0, y0});
+    }
+    corner_ = 0;
+    xy_.set_limits(r.speed_m_per_s, r.acceleration_m_per_s2, config_.step_s);
+    xy_.reset(out_.position.head<2>());
+    xy_.set_goal(corners_[0]);
+    const double perimeter = 2 * (std::abs(r.width_m) + std::abs(r.height_m)) * r.loops;
+    duration = perimeter / r.speed_m_per_s + 4.0 * r.loops * r.speed_m_per_s / r.acceleration_m_per_s2;
+  } else {
+    if (!(r.radius_x_m > 0) || !(r.radius_y_m > 0)) return {false, "a shape needs positive radii"};
+    if (auto v = check_box(x0, x0 + 2 * r.radius_x_m, y0 - r.radius_y_m, y0 + r.radius_y_m); !v.accepted) return v;
+    if (r.kind == ShapeRequest::kFigureEight) {
+      eight_.emplace(spec);
+      duration = eight_->duration_s();
+    } else {
+      ellipse_.emplace(spec);
+      duration = ellipse_->duration_s();
+    }
+  }
+  shape_t_ = 0;
+  shape_origin_ = out_.position;
+  recording_ = record;
+  recorded_.reset();
+  if (record) {
+    record_ = Trajectory{};
+    record_.step_s = config_.step_s;
+    const size_t steps = static_cast<size_t>(duration / config_.step_s * 1.2) + 100;
+    record_.position.reserve(steps);
+    record_.feedforward.reserve(steps);
+  }
+  out_.mode = Mode::kShape;
+  start_run();
+  return {true, fmt::format("running for about {:.1f} s", duration)};
+}
+
+Verdict Planner::play(Trajectory t, int learn_iterations) {
+  if (out_.mode != Mode::kIdle) return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
+  if (t.size() == 0) return {false, "the trajectory has no steps"};
+  if (std::abs(t.step_s - config_.step_s) > 1e-12)
+    return {false, fmt::format("the trajectory's step is {} s, the planner's {} s", t.step_s, config_.step_s)};
+  for (size_t i = 0; i < t.size(); ++i)
+    if (auto v = check_pose(t.position[i]); !v.accepted)
+      return {false, fmt::format("step {}: {}", i + 1, v.reason)};
+  if (t.feedforward.size() != t.size()) t.feedforward.assign(t.size(), Vector6::Zero());
+  playing_ = std::move(t);
+  measured_.assign(playing_.size(), Vector6::Zero());
+  iterations_total_ = std::max(0, learn_iterations);
+  iteration_ = iterations_total_ > 0 ? 1 : 0;
+  learned_.reset();
+  summary_.reset();
+  std::array<bool, 6> all;
+  all.fill(true);
+  begin_ramps_to(playing_.position[0], all);
+  out_.mode = Mode::kApproach;
+  return {true, iterations_total_ > 0 ? fmt::format("learning over {} runs of {} steps", iterations_total_, playing_.size())
+                                      : fmt::format("playing {} steps", playing_.size())};
+}
+
+void Planner::start_run() {
+  ++out_.run_id;
+  out_.log_run = true;
+}
+
+void Planner::stop() {
+  if (recording_ && out_.mode == Mode::kShape) recorded_ = std::move(record_);
+  recording_ = false;
+  iteration_ = iterations_total_ = 0;
+  out_.log_run = false;
+  out_.feedforward.setZero();
+  // Decelerate from the current velocity to rest at the stopping point (eq. A.3), never a jump in velocity.
+  xy_.set_limits(config_.xy_speed_m_per_s, config_.xy_acceleration_m_per_s2, config_.step_s);
+  xy_.reset(out_.position.head<2>(), out_.velocity.head<2>());
+  xy_.set_goal(xy_.stopping_point());
+  for (int i = 0; i < 4; ++i) {
+    single_[i].reset(scalar(out_.position[2 + i]), scalar(out_.velocity[2 + i]));
+    single_[i].set_goal(single_[i].stopping_point());
+  }
+  ramping_ = true;
+  out_.mode = Mode::kMoving;
+}
+
+void Planner::finish_playback() {
+  out_.log_run = false;
+  out_.feedforward.setZero();
+  if (iterations_total_ > 0) {
+    summary_ = ilc_update(playing_, measured_, config_.ilc);
+    if (iteration_ < iterations_total_) {
+      ++iteration_;
+      std::array<bool, 6> all;
+      all.fill(true);
+      begin_ramps_to(playing_.position[0], all);
+      out_.mode = Mode::kApproach;
+      return;
+    }
+    learned_ = playing_;
+    iteration_ = iterations_total_ = 0;
+  }
+  xy_.reset(out_.position.head<2>());
+  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(out_.position[2 + i]));
+  out_.mode = Mode::kIdle;
+}
+
+const PlannerOutput& Planner::update(const PlannerInputs& in) {
+  ++out_.step;
+  switch (out_.mode) {
+    case Mode::kIdle:
+      out_.velocity.setZero();
+      break;
+    case Mode::kMoving:
+      step_ramps();
+      if (!ramping_) out_.mode = Mode::kIdle;
+      break;
+    case Mode::kApproach:
+      step_ramps();
+      if (!ramping_) {
+        out_.mode = Mode::kPlaying;
+        play_index_ = 0;
+        start_run();
+      }
+      break;
+    case Mode::kPlaying: {
+      const size_t i = play_index_;
+      const Vector6 prev = out_.position;
+      out_.position = playing_.position[i];
+      out_.velocity = (out_.position - prev) / config_.step_s;
+      out_.feedforward = playing_.feedforward[i];
+      measured_[i] = in.pose_valid ? in.measured : (i > 0 ? measured_[i - 1] : out_.position);
+      if (++play_index_ >= playing_.size()) finish_playback();
+      break;
+    }
+    case Mode::kShape: {
+      bool done = false;
+      if (!corners_.empty()) {
+        const auto s = xy_.step();
+        out_.position.head<2>() = s.position;
+        out_.velocity.head<2>() = s.velocity;
+        if (s.arrived && ++corner_ < corners_.size()) xy_.set_goal(corners_[corner_]);
+        done = s.arrived && corner_ >= corners_.size();
+      } else {
+        shape_t_ += config_.step_s;
+        const double end = ellipse_ ? ellipse_->duration_s() : eight_->duration_s();
+        const PathPoint p = ellipse_ ? ellipse_->at(std::min(shape_t_, end)) : eight_->at(std::min(shape_t_, end));
+        out_.position.head<2>() = p.position_m;
+        out_.velocity.head<2>() = p.velocity_m_per_s;
+        done = shape_t_ >= end;
+      }
+      if (recording_) {
+        record_.position.push_back(out_.position);
+        record_.feedforward.push_back(Vector6::Zero());
+      }
+      if (done) {
+        if (recording_) recorded_ = std::move(record_);
+        recording_ = false;
+        out_.log_run = false;
+        out_.velocity.setZero();
+        xy_.set_limits(config_.xy_speed_m_per_s, config_.xy_acceleration_m_per_s2, config_.step_s);
+        xy_.reset(out_.position.head<2>());
+        out_.mode = Mode::kIdle;
+      }
+      break;
+    }
+  }
+  return out_;
+}
+
+std::optional<IlcSummary> Planner::take_iteration_summary() {
+  auto s = summary_;
+  summary_.reset();
+  return s;
+}
+
+std::optional<Trajectory> Planner::take_recording() {
+  auto r = std::move(recorded_);
+  recorded_.reset();
+  return r;
+}
+
+std::optional<Trajectory> Planner::take_learned() {
+  auto l = std::move(learned_);
+  learned_.reset();
+  return l;
+}
+
+}  // namespace mf::planner

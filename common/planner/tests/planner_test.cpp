@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/planner/planner.hpp"
+
+namespace mf::planner {
+namespace {
+
+class PlannerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config.travel_x_m = config.travel_y_m = 0.120;  // prototype with cameras (§6.4)
+    planner.configure(config);
+    start << 0, 0, 0.006, 0, 0, 0;
+    planner.reset(start);
+  }
+  int run_until_idle(int cap = 100000) {
+    int n = 0;
+    while (n < cap) {
+      planner.update({});
+      ++n;
+      if (planner.mode() == Mode::kIdle) break;
+    }
+    return n;
+  }
+  static std::array<bool, 6> only(Axis a) {
+    std::array<bool, 6> m{};
+    m[a] = true;
+    return m;
+  }
+  PlannerConfig config;
+  Planner planner;
+  Vector6 start;
+};
+
+TEST_F(PlannerTest, AGoalWithinMaxStepIsAStep) {
+  Vector6 g = start;
+  g[kX] = 0.0015;  // below the 2 mm max step
+  ASSERT_TRUE(planner.goal(g, only(kX)).accepted);
+  const auto& out = planner.update({});
+  EXPECT_EQ(out.position[kX], 0.0015);
+  EXPECT_EQ(planner.mode(), Mode::kIdle);
+}
+
+TEST_F(PlannerTest, ALargerGoalRampsAndArrivesExactly) {
+  Vector6 g = start;
+  g[kX] = 0.1;
+  g[kY] = -0.05;
+  ASSERT_TRUE(planner.goal(g, {true, true, false, false, false, false}).accepted);
+  const double first = planner.update({}).position[kX];
+  EXPECT_GT(first, 0);
+  EXPECT_LT(first, 0.0001);  // accelerating, not stepping
+  run_until_idle();
+  EXPECT_EQ(planner.update({}).position.head<2>(), Eigen::Vector2d(0.1, -0.05));
+}
+
+TEST_F(PlannerTest, GoalsPastTheStatorEdgeAreRefusedWithAReasonAndNothingMoves) {
+  Vector6 g = start;
+  g[kX] = 0.125;
+  const Verdict v = planner.goal(g, only(kX));
+  EXPECT_FALSE(v.accepted);
+  EXPECT_EQ(v.reason, "x 125.0 mm, y 0.0 mm puts the mover's edge past the stator's edge (allowed |x| <= 120.0 mm, |y| <= 120.0 mm)");
+  EXPECT_EQ(planner.update({}).position, start);
+  g = start;
+  g[kZ] = 0.010;
+  EXPECT_EQ(planner.goal(g, only(kZ)).reason, "z 10.00 mm is outside the levitation range 4.5 to 7.5 mm");
+  g = start;
+  g[kX] = std::nan("");
+  EXPECT_FALSE(planner.goal(g, only(kX)).accepted);
+}
+
+TEST_F(PlannerTest, YawTurnsAnyNumberOfTimes) {
+  Vector6 g = start;
+  g[kGamma] = 4 * M_PI;
+  ASSERT_TRUE(planner.goal(g, only(kGamma)).accepted);
+  run_until_idle();
+  EXPECT_EQ(planner.update({}).position[kGamma], 4 * M_PI);
+}
+
+TEST_F(PlannerTest, ShapesOffTheStatorAreRefusedBeforeAnythingMoves) {
+  ShapeRequest r;
+  r.kind = ShapeRequest::kCircle;
+  r.radius_x_m = r.radius_y_m = 0.12;  // from x = 0 this would reach x = 240 mm
+  const Verdict v = planner.shape(r, false);
+  EXPECT_FALSE(v.accepted);
+  EXPECT_NE(v.reason.find("past the stator's edge"), std::string::npos) << v.reason;
+  EXPECT_EQ(planner.mode(), Mode::kIdle);
+}
+
+TEST_F(PlannerTest, CircleLogsItsRunAndComesBackToItsStart) {
+  Vector6 left = start;
+  left[kX] = -0.1;
+  planner.goal(left, only(kX));
+  run_until_idle();
+  ShapeRequest r;
+  r.radius_x_m = r.radius_y_m = 0.1;
+  r.speed_m_per_s = 0.2;
+  r.loops = 2;
+  ASSERT_TRUE(planner.shape(r, true).accepted);
+  const uint32_t run = planner.update({}).run_id;
+  EXPECT_TRUE(planner.update({}).log_run);
+  double max_x = -1;
+  while (planner.mode() == Mode::kShape) max_x = std::max(max_x, planner.update({}).position[kX]);
+  EXPECT_NEAR(max_x, 0.1, 1e-6);  // the far side: x0 + 2 r
+  const auto& out = planner.update({});
+  EXPECT_FALSE(out.log_run);
+  EXPECT_EQ(out.run_id, run);
+  EXPECT_NEAR(out.position[kX], -0.1, 1e-9);
+  const auto rec = planner.take_recording();
+  ASSERT_TRUE(rec.has_value());
+  EXPECT_GT(rec->size(), 2000u);
+  EXPECT_NEAR(rec->position.back()[kX], -0.1, 1e-9);
+}
+
+TEST_F(PlannerTest, RectangleVisitsItsCorners) {
+  ShapeRequest r;
+  r.kind = ShapeRequest::kRectangle;
+  r.width_m = 0.08;
+  r.height_m = -0.05;
+  r.speed_m_per_s = 0.3;
+  ASSERT_TRUE(planner.shape(r, false).accepted);
+  bool seen_far_corner = false;
+  while (planner.mode() == Mode::kShape) {
+    const auto& p = planner.update({}).position;
+    seen_far_corner |= (p.head<2>() - Eigen::Vector2d(0.08, -0.05)).norm() < 1e-12;
+  }
+  EXPECT_TRUE(seen_far_corner);
+  EXPECT_EQ(planner.update({}).position.head<2>(), Eigen::Vector2d(0, 0));
+}
+
+TEST_F(PlannerTest, StopDeceleratesWithoutAJumpInVelocity) {
+  Vector6 g = start;
+  g[kX] = 0.11;
+  planner.goal(g, only(kX));
+  for (int i = 0; i < 300; ++i) planner.update({});
+  const double v_before = planner.update({}).velocity[kX];
+  ASSERT_GT(v_before, 0.2);
+  planner.stop();
+  double v_prev = v_before, max_dv = 0;
+  while (planner.mode() != Mode::kIdle) {
+    const double v = planner.update({}).velocity[kX];
+    max_dv = std::max(max_dv, std::abs(v - v_prev));
+    v_prev = v;
+  }
+  EXPECT_LE(max_dv, config.xy_acceleration_m_per_s2 * config.step_s * (1 + 1e-9));
+  EXPECT_LT(planner.update({}).position[kX], 0.11);
+}
+
+TEST_F(PlannerTest, PlaysAFileAfterRampingToItsStartAndLearnsOverRuns) {
+  Trajectory t;
+  for (int i = 0; i < 500; ++i) {
+    Vector6 p = start;
+    p[kX] = 0.02 + 0.00002 * i;
+    t.position.push_back(p);
+    t.feedforward.push_back(Vector6::Constant(0.5));
+  }
+  PlannerConfig c = config;
+  c.ilc.kp[kX] = 1000;
+  c.ilc.filter = false;
+  planner.configure(c);
+  ASSERT_TRUE(planner.play(t, 2).accepted);
+  EXPECT_EQ(planner.mode(), Mode::kApproach);
+  int summaries = 0;
+  bool fed_forward = false;
+  for (int i = 0; i < 20000 && (planner.mode() != Mode::kIdle || i == 0); ++i) {
+    PlannerInputs in;
+    in.pose_valid = true;
+    in.measured = start;  // a plant that never moves: the error is the whole trajectory
+    const auto& out = planner.update(in);
+    fed_forward |= out.mode == Mode::kPlaying && out.feedforward[kX] == 0.5 && out.log_run;
+    if (planner.take_iteration_summary()) ++summaries;
+  }
+  EXPECT_TRUE(fed_forward);
+  EXPECT_EQ(summaries, 2);
+  const auto learned = planner.take_learned();
+  ASSERT_TRUE(learned.has_value());
+  EXPECT_GT(learned->feedforward[100][kX], 0.5);  // pushed towards +x, where the plant lagged
+}
+
+}  // namespace
+}  // namespace mf::planner
