@@ -1,3 +1,4 @@
 add_subdirectory(supervisor)
 add_subdirectory(launcher)
 add_subdirectory(magfloorctl)
+add_subdirectory(planner)

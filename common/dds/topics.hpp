@@ -17,6 +17,7 @@ inline constexpr TopicSpec kLaserTopic{"mf/sensor/laser", "mf.sensor.laser.write
 inline constexpr TopicSpec kPoseTopic{"mf/pose", "mf.pose.writer", "mf.pose.reader"};
 inline constexpr TopicSpec kSimTruthTopic{"mf/sim/truth", "mf.sim.truth.writer", "mf.sim.truth.reader"};
 inline constexpr TopicSpec kReferenceTopic{"mf/reference", "mf.reference.writer", "mf.reference.reader"};
+inline constexpr TopicSpec kPlannerStateTopic{"mf/planner/state", "mf.planner.state.writer", "mf.planner.state.reader"};
 inline constexpr TopicSpec kCoilTargetsTopic{"mf/coil_targets", "mf.coil_targets.writer", "mf.coil_targets.reader"};
 inline constexpr TopicSpec kCoilFeedbackTopic{"mf/coil_feedback", "mf.coil_feedback.writer", "mf.coil_feedback.reader"};
 inline constexpr TopicSpec kControllerStatusTopic{"mf/controller/status", "mf.controller.status.writer",
@@ -30,7 +31,7 @@ inline constexpr TopicSpec kInstallationTopic{"mf/system/installation", "mf.syst
                                               "mf.system.installation.reader"};
 
 inline constexpr std::array kAllTopics{kCameraTopic,       kLaserTopic,       kPoseTopic,         kSimTruthTopic,
-                                       kReferenceTopic,    kCoilTargetsTopic, kCoilFeedbackTopic, kControllerStatusTopic,
+                                       kReferenceTopic,    kPlannerStateTopic, kCoilTargetsTopic, kCoilFeedbackTopic, kControllerStatusTopic,
                                        kCommandTopic,      kCommandReplyTopic, kConfigTopic,      kEventsTopic,
                                        kServiceStateTopic, kInstallationTopic};
 

@@ -22,6 +22,7 @@ struct IlcSettings {
 };
 
 struct IlcSummary {
+  int run = 0;                                // which learning run, 1-based
   Vector6 mean_abs_error = Vector6::Zero();  // |r_t - x_{t+lead}| averaged over the trajectory
   Vector6 max_abs_error = Vector6::Zero();
 };

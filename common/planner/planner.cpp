@@ -21,6 +21,7 @@ const char* mode_name(Mode mode) {
     case Mode::kShape: return "shape";
     case Mode::kApproach: return "approaching";
     case Mode::kPlaying: return "playing";
+    case Mode::kLearning: return "learning";
   }
   return "?";
 }
@@ -111,7 +112,8 @@ void Planner::step_ramps() {
 }
 
 Verdict Planner::goal(const Vector6& target, const std::array<bool, 6>& mask) {
-  if (out_.mode == Mode::kShape || out_.mode == Mode::kPlaying || out_.mode == Mode::kApproach)
+  if (out_.mode == Mode::kShape || out_.mode == Mode::kPlaying || out_.mode == Mode::kApproach ||
+      out_.mode == Mode::kLearning)
     return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
   Vector6 full = out_.position;
   for (int a = 0; a < 6; ++a)
@@ -122,7 +124,35 @@ Verdict Planner::goal(const Vector6& target, const std::array<bool, 6>& mask) {
   return {true, "moving"};
 }
 
+size_t Planner::record_steps(const ShapeRequest& r, double step_s) {
+  double duration = 0;
+  if (r.kind == ShapeRequest::kRectangle) {
+    duration = 2 * (std::abs(r.width_m) + std::abs(r.height_m)) * r.loops / r.speed_m_per_s +
+               4.0 * r.loops * r.speed_m_per_s / r.acceleration_m_per_s2;
+  } else {
+    ShapeSpec spec;
+    spec.radius_x_m = r.radius_x_m;
+    spec.radius_y_m = r.radius_y_m;
+    spec.max_speed_m_per_s = r.speed_m_per_s;
+    spec.acceleration_m_per_s2 = r.acceleration_m_per_s2;
+    spec.loops = std::max(1, r.loops);
+    if (!(r.radius_x_m > 0) || !(r.radius_y_m > 0) || !(r.speed_m_per_s > 0) || !(r.acceleration_m_per_s2 > 0)) return 0;
+    duration = r.kind == ShapeRequest::kFigureEight ? FigureEight(spec).duration_s() : Ellipse(spec).duration_s();
+  }
+  return static_cast<size_t>(duration / step_s * 1.2) + 100;
+}
+
 Verdict Planner::shape(const ShapeRequest& r, bool record) {
+  Trajectory buffer;
+  if (record) {
+    const size_t steps = record_steps(r, config_.step_s);
+    buffer.position.reserve(steps);
+    buffer.feedforward.reserve(steps);
+  }
+  return shape(r, record ? &buffer : nullptr);
+}
+
+Verdict Planner::shape(const ShapeRequest& r, Trajectory* record_buffer) {
   if (out_.mode != Mode::kIdle) return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
   if (!(r.speed_m_per_s > 0) || !(r.acceleration_m_per_s2 > 0) || r.loops < 1)
     return {false, "a shape needs a positive speed and acceleration and at least one loop"};
@@ -166,31 +196,41 @@ Verdict Planner::shape(const ShapeRequest& r, bool record) {
   }
   shape_t_ = 0;
   shape_origin_ = out_.position;
-  recording_ = record;
-  recorded_.reset();
-  if (record) {
-    record_ = Trajectory{};
+  recording_ = record_buffer != nullptr;
+  if (recording_) {
+    std::swap(record_, *record_buffer);
     record_.step_s = config_.step_s;
-    const size_t steps = static_cast<size_t>(duration / config_.step_s * 1.2) + 100;
-    record_.position.reserve(steps);
-    record_.feedforward.reserve(steps);
+    record_.position.clear();  // keeps the caller's reserved capacity
+    record_.feedforward.clear();
   }
   out_.mode = Mode::kShape;
   start_run();
   return {true, fmt::format("running for about {:.1f} s", duration)};
 }
 
-Verdict Planner::play(Trajectory t, int learn_iterations) {
+Verdict Planner::check_play(const Trajectory& t) const {
   if (out_.mode != Mode::kIdle) return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
   if (t.size() == 0) return {false, "the trajectory has no steps"};
   if (std::abs(t.step_s - config_.step_s) > 1e-12)
     return {false, fmt::format("the trajectory's step is {} s, the planner's {} s", t.step_s, config_.step_s)};
+  if (t.feedforward.size() != t.size()) return {false, "the trajectory needs one feed-forward row per step"};
   for (size_t i = 0; i < t.size(); ++i)
-    if (auto v = check_pose(t.position[i]); !v.accepted)
-      return {false, fmt::format("step {}: {}", i + 1, v.reason)};
+    if (auto v = check_pose(t.position[i]); !v.accepted) return {false, fmt::format("step {}: {}", i + 1, v.reason)};
+  return {true, ""};
+}
+
+Verdict Planner::play(Trajectory t, int learn_iterations) {
   if (t.feedforward.size() != t.size()) t.feedforward.assign(t.size(), Vector6::Zero());
-  playing_ = std::move(t);
-  measured_.assign(playing_.size(), Vector6::Zero());
+  std::vector<Vector6> buffer(t.size());
+  return play(t, buffer, learn_iterations);
+}
+
+Verdict Planner::play(Trajectory& t, std::vector<Vector6>& buffer, int learn_iterations) {
+  if (auto v = check_play(t); !v.accepted) return v;
+  if (learn_iterations > 0 && !pose_valid_) return {false, "learning needs the measured pose, and none is arriving"};
+  if (buffer.size() != t.size()) return {false, "the measurement buffer must have one row per step"};
+  std::swap(playing_, t);
+  std::swap(measured_, buffer);
   iterations_total_ = std::max(0, learn_iterations);
   iteration_ = iterations_total_ > 0 ? 1 : 0;
   learned_.reset();
@@ -229,28 +269,61 @@ void Planner::stop() {
 void Planner::finish_playback() {
   out_.log_run = false;
   out_.feedforward.setZero();
+  out_.velocity.setZero();
   if (iterations_total_ > 0) {
-    summary_ = ilc_update(playing_, measured_, config_.ilc);
-    if (iteration_ < iterations_total_) {
-      ++iteration_;
-      std::array<bool, 6> all;
-      all.fill(true);
-      begin_ramps_to(playing_.position[0], all);
-      out_.mode = Mode::kApproach;
+    if (!config_.inline_ilc) {
+      out_.mode = Mode::kLearning;  // hold here until the caller has updated the efforts
+      handed_out_ = false;
       return;
     }
-    learned_ = playing_;
-    iteration_ = iterations_total_ = 0;
+    summary_ = ilc_update(playing_, measured_, config_.ilc);
+    summary_->run = iteration_;
+    after_learning_update();
+    return;
   }
   xy_.reset(out_.position.head<2>());
   for (int i = 0; i < 4; ++i) single_[i].reset(scalar(out_.position[2 + i]));
   out_.mode = Mode::kIdle;
 }
 
+void Planner::after_learning_update() {
+  if (iteration_ < iterations_total_) {
+    ++iteration_;
+    std::array<bool, 6> all;
+    all.fill(true);
+    begin_ramps_to(playing_.position[0], all);
+    out_.mode = Mode::kApproach;
+    return;
+  }
+  learned_ = std::move(playing_);
+  iteration_ = iterations_total_ = 0;
+  xy_.reset(out_.position.head<2>());
+  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(out_.position[2 + i]));
+  out_.mode = Mode::kIdle;
+}
+
+void Planner::take_learning_run(Trajectory& trajectory, std::vector<Vector6>& measured) {
+  std::swap(trajectory, playing_);
+  std::swap(measured, measured_);
+  handed_out_ = true;
+}
+
+void Planner::resume_learning(Trajectory& trajectory, std::vector<Vector6>& measured, const IlcSummary& summary) {
+  if (out_.mode != Mode::kLearning || !handed_out_) return;
+  std::swap(trajectory, playing_);
+  std::swap(measured, measured_);
+  handed_out_ = false;
+  summary_ = summary;
+  summary_->run = iteration_;
+  after_learning_update();
+}
+
 const PlannerOutput& Planner::update(const PlannerInputs& in) {
   ++out_.step;
+  pose_valid_ = in.pose_valid;
   switch (out_.mode) {
     case Mode::kIdle:
+    case Mode::kLearning:
       out_.velocity.setZero();
       break;
     case Mode::kMoving:
@@ -272,6 +345,13 @@ const PlannerOutput& Planner::update(const PlannerInputs& in) {
       out_.velocity = (out_.position - prev) / config_.step_s;
       out_.feedforward = playing_.feedforward[i];
       measured_[i] = in.pose_valid ? in.measured : (i > 0 ? measured_[i - 1] : out_.position);
+      pose_missing_steps_ = in.pose_valid ? 0 : pose_missing_steps_ + 1;
+      if (iterations_total_ > 0 && pose_missing_steps_ > 20) {  // learning from held values would learn nonsense
+        aborted_ = Abort{iteration_, pose_missing_steps_};
+        pose_missing_steps_ = 0;
+        stop();
+        break;
+      }
       if (++play_index_ >= playing_.size()) finish_playback();
       break;
     }
@@ -319,6 +399,16 @@ std::optional<IlcSummary> Planner::take_iteration_summary() {
 std::optional<Trajectory> Planner::take_recording() {
   auto r = std::move(recorded_);
   recorded_.reset();
+  return r;
+}
+
+std::string Planner::Abort::reason() const {
+  return fmt::format("learning run {} abandoned: no measured pose for {} steps", run, missing_steps);
+}
+
+std::optional<Planner::Abort> Planner::take_abort() {
+  auto r = aborted_;
+  aborted_.reset();
   return r;
 }
 

@@ -28,9 +28,13 @@ struct PlannerConfig {
   double z_min_m = 0.0045, z_max_m = 0.0075;      // §6.4: levitation heights supported
   double tilt_max_rad = 0.0104719755;             // §6.4: about +-0.6 deg of roll and pitch
   IlcSettings ilc;
+  // true: the ILC update runs inside update() (the in-process harness, tests). false: a learning run ends in
+  // Mode::kLearning, holding the reference, until the caller has run the update off the real-time thread
+  // (take_learning_run / resume_learning).
+  bool inline_ilc = true;
 };
 
-enum class Mode { kIdle, kMoving, kShape, kApproach, kPlaying };
+enum class Mode { kIdle, kMoving, kShape, kApproach, kPlaying, kLearning };
 
 struct ShapeRequest {
   enum Kind { kCircle, kEllipse, kFigureEight, kRectangle } kind = kCircle;
@@ -47,7 +51,7 @@ struct Verdict {
 };
 
 struct PlannerInputs {
-  bool pose_valid = false;
+  bool pose_valid = false;             // a fresh measured pose this step
   Vector6 measured = Vector6::Zero();  // for ILC; z already height-corrected where the installation needs it
 };
 
@@ -70,32 +74,56 @@ class Planner {
 
   // A goal for the axes whose mask is set; within max step it is a step, beyond it a ramp (§3.2).
   Verdict goal(const Vector6& target, const std::array<bool, 6>& mask);
+  // With `record`, the reference of the run is kept (take_recording()).
   Verdict shape(const ShapeRequest& request, bool record);
   // Plays a trajectory (ramping to its first point first); with learn_iterations > 0 it is run that many times,
   // the feed-forward updated by ILC after each run.
   Verdict play(Trajectory trajectory, int learn_iterations);
+  // The same without allocating on the caller's real-time thread: a record buffer reserved by the caller, and the
+  // trajectory and a measurement buffer of its size, swapped in when accepted (the caller frees what comes back).
+  Verdict shape(const ShapeRequest& request, Trajectory* record_buffer);
+  Verdict play(Trajectory& trajectory, std::vector<Vector6>& measurement_buffer, int learn_iterations);
+  // Storage a run of this request needs, to reserve it off the real-time thread.
+  static size_t record_steps(const ShapeRequest& request, double step_s);
   // Ends whatever runs: the reference decelerates to rest where it is.
   void stop();
 
   const PlannerOutput& update(const PlannerInputs& inputs);
 
   Mode mode() const { return out_.mode; }
+  const PlannerOutput& output() const { return out_; }
   int iteration() const { return iteration_; }          // learning run under way, 1-based; 0 when not learning
   int iterations_total() const { return iterations_total_; }
+  // With inline_ilc false: a learning run has ended and waits for its ILC update.
+  bool learning_update_pending() const { return out_.mode == Mode::kLearning && !handed_out_; }
+  // Swaps the finished run (trajectory and measurements) out to the caller, who runs ilc_update on them.
+  void take_learning_run(Trajectory& trajectory, std::vector<Vector6>& measured);
+  // Swaps the updated trajectory back in and goes on with the next run (or ends learning).
+  void resume_learning(Trajectory& trajectory, std::vector<Vector6>& measured, const IlcSummary& summary);
   // Filled when a learning run ends; taken (cleared) by the caller.
   std::optional<IlcSummary> take_iteration_summary();
   // The reference of a recorded shape, once it has ended; taken by the caller.
   std::optional<Trajectory> take_recording();
   // The trajectory with its learned efforts, once learning has ended.
   std::optional<Trajectory> take_learned();
+  // Why a learning run was abandoned (the measured pose went away); taken by the caller. The text is made there,
+  // off the real-time thread.
+  struct Abort {
+    int run;
+    int missing_steps;
+    std::string reason() const;
+  };
+  std::optional<Abort> take_abort();
 
  private:
   Verdict check_pose(const Vector6& p) const;
   Verdict check_box(double x0, double x1, double y0, double y1) const;
+  Verdict check_play(const Trajectory& t) const;
   void start_run();
   void begin_ramps_to(const Vector6& target, const std::array<bool, 6>& mask);
   void step_ramps();
   void finish_playback();
+  void after_learning_update();
 
   PlannerConfig config_;
   PlannerOutput out_;
@@ -118,6 +146,10 @@ class Planner {
   std::vector<Vector6> measured_;
   int iteration_ = 0, iterations_total_ = 0;
   std::optional<IlcSummary> summary_;
+  bool handed_out_ = false;
+  bool pose_valid_ = false;     // the last update's input
+  int pose_missing_steps_ = 0;  // consecutive steps of a learning run without a measured pose
+  std::optional<Abort> aborted_;
   std::optional<Trajectory> learned_;
 };
 

@@ -48,6 +48,7 @@ std::string render_text(const SystemStatus& s) {
       } else {
         out += "  no controller";
       }
+      if (m.has_planner) out += fmt::format("  planner {}", m.planner_detail);
       out += "\n";
     }
   }
@@ -87,6 +88,7 @@ nlohmann::json render_json(const SystemStatus& s) {
       mj["controller"] = {{"state", m.controller_state},       {"shutoff_reason", m.shutoff_reason},
                           {"shutoff_section", m.shutoff_section}, {"max_abs_current_a", m.max_abs_current_a},
                           {"active_coils", m.active_coils},     {"saturated_coils", m.saturated_coils}};
+    if (m.has_planner) mj["planner"] = m.planner_detail;
     j["movers"].push_back(mj);
   }
   j["sections"] = nlohmann::json::array();

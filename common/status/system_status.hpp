@@ -48,6 +48,8 @@ struct MoverSummary {
   double max_abs_current_a = 0;
   int active_coils = 0;
   int saturated_coils = 0;
+  bool has_planner = false;
+  std::string planner_detail;  // mode, learning run k of n, last error
 };
 
 struct SectionSummary {

@@ -124,6 +124,13 @@ void apply(const mf::msg::CoilFeedback& msg, mf::status::SystemStatus& status) {
   s.supply_voltage_v = msg.supply_voltage_v();
 }
 
+void apply(const mf::msg::PlannerState& msg, mf::status::SystemStatus& status) {
+  auto& m = status.movers[msg.mover_id()];
+  m.id = msg.mover_id();
+  m.has_planner = true;
+  m.planner_detail = msg.detail().to_string();
+}
+
 mf::msg::InstallationInfo to_installation_info(const mf::config::Installation& inst, uint32_t domain_id, int64_t now_ns) {
   mf::msg::InstallationInfo msg;
   msg.name(bounded(inst.name(), 64));

@@ -7,6 +7,7 @@
 #include "common/status/system_status.hpp"
 #include "controller.h"
 #include "pose.h"
+#include "reference.h"
 #include "system.h"
 
 namespace mf::translate {
@@ -17,6 +18,7 @@ void remove_service(const std::string& instance, mf::status::SystemStatus& statu
 void apply(const mf::msg::MoverPose& msg, mf::status::SystemStatus& status);
 void apply(const mf::msg::ControllerStatus& msg, mf::status::SystemStatus& status);
 void apply(const mf::msg::CoilFeedback& msg, mf::status::SystemStatus& status);
+void apply(const mf::msg::PlannerState& msg, mf::status::SystemStatus& status);
 
 mf::msg::InstallationInfo to_installation_info(const mf::config::Installation& installation, uint32_t domain_id,
                                                int64_t now_ns);

@@ -178,6 +178,27 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- mf/planner/state: the planner's mode and learning progress, on change -->
+    <data_writer profile_name="mf.planner.state.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="mf.planner.state.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
     <!-- mf/coil_targets: 1 kHz targets per section; a missed deadline drives the section to 0 A. No liveliness here:
          with infinite liveliness Fast DDS filters the amplifiers' section filter on the writer side. -->
     <data_writer profile_name="mf.coil_targets.writer">

@@ -3,10 +3,12 @@
 //   services                    the services that answer, with their state
 //   events [--follow]           the event log (the last 256 are kept by every writer)
 //   ping                        every service answers; exit 1 if none does
+//   goal | shape | record | play | learn | stop   the planner of --mover (see --help)
 // Commands that get no answer within --timeout say so and exit 1.
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <optional>
 #include <thread>
@@ -21,7 +23,9 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/service/fastdds_log.hpp"
+#include "common/planner/arguments.hpp"
 #include "common/translate/events.hpp"
+#include "referencePubSubTypes.h"
 #include "common/translate/status.hpp"
 #include "controllerPubSubTypes.h"
 #include "posePubSubTypes.h"
@@ -33,6 +37,10 @@ using namespace std::chrono_literals;
 namespace fdds = eprosima::fastdds::dds;
 
 struct Options {
+  std::vector<std::string> words;   // arguments of goal, shape, play, record, learn
+  int mover = 0;
+  int iterations = 1;
+  std::string out_file;
   std::string installation = "prototype64-camera";
   std::string config_file;
   std::optional<uint32_t> domain;
@@ -74,7 +82,8 @@ struct StatusReaders {
         services(p, mf::dds::kServiceStateTopic),
         poses(p, mf::dds::kPoseTopic),
         controllers(p, mf::dds::kControllerStatusTopic),
-        feedback(p, mf::dds::kCoilFeedbackTopic) {}
+        feedback(p, mf::dds::kCoilFeedbackTopic),
+        planners(p, mf::dds::kPlannerStateTopic) {}
 
   void drain(mf::status::SystemStatus& s) {
     mf::msg::InstallationInfo info;
@@ -96,6 +105,8 @@ struct StatusReaders {
     while (controllers.take(cs)) mf::translate::apply(cs, s);
     mf::msg::CoilFeedback fb;
     while (feedback.take(fb)) mf::translate::apply(fb, s);
+    mf::msg::PlannerState ps;
+    while (planners.take(ps)) mf::translate::apply(ps, s);
   }
 
   mf::dds::Reader<mf::msg::InstallationInfoPubSubType> installation;
@@ -103,6 +114,7 @@ struct StatusReaders {
   mf::dds::Reader<mf::msg::MoverPosePubSubType> poses;
   mf::dds::Reader<mf::msg::ControllerStatusPubSubType> controllers;
   mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback;
+  mf::dds::Reader<mf::msg::PlannerStatePubSubType> planners;
   std::map<fdds::InstanceHandle_t, std::string> names;
 };
 
@@ -138,8 +150,6 @@ int cmd_status(const Options& o, uint32_t domain) {
     if (!o.json) std::printf("\033[H\033[2J");
     print_status(status, o);
     std::this_thread::sleep_for(500ms);
-    status.movers.clear();
-    status.sections.clear();
     readers.drain(status);
   }
 }
@@ -196,6 +206,85 @@ int cmd_events(const Options& o, uint32_t domain) {
   return 0;
 }
 
+// Sends one command to the planner of a mover and waits for its verdict: exit 0 accepted, 1 refused or no answer.
+int send_to_planner(const Options& o, uint32_t domain, mf::msg::CommandKind kind, const mf::planner::Vector6& values,
+                    const std::array<bool, 6>& mask, const std::string& text) {
+  auto participant = make_participant(domain);
+  mf::dds::Writer<mf::msg::CommandPubSubType> commands(*participant, mf::dds::kCommandTopic);
+  mf::dds::Reader<mf::msg::CommandReplyPubSubType> replies(*participant, mf::dds::kCommandReplyTopic);
+  const auto until = std::chrono::steady_clock::now() + timeout_of(o);
+  if (!commands.wait_for_readers(1, timeout_of(o))) return no_answer(domain, o);
+  std::this_thread::sleep_for(200ms);  // let every service's command reader match
+  mf::msg::Command cmd;
+  cmd.request_id(static_cast<uint64_t>(mf::dds::wall_ns()));
+  cmd.sender(participant->name());
+  cmd.target_service("planner");
+  cmd.mover_id(static_cast<int16_t>(o.mover));
+  cmd.section_id(-1);
+  cmd.kind(kind);
+  for (int a = 0; a < 6; ++a) {
+    cmd.values()[a] = values[a];
+    cmd.axis_mask()[a] = mask[a];
+  }
+  cmd.text(text);
+  commands.write(cmd);
+  while (std::chrono::steady_clock::now() < until) {
+    replies.wait_for_data(50ms);
+    mf::msg::CommandReply r;
+    while (replies.take(r)) {
+      if (r.request_id() != cmd.request_id()) continue;
+      std::printf("%s: %s %s\n", r.responder().c_str(), r.accepted() ? "accepted," : "refused:", r.message().c_str());
+      return r.accepted() ? 0 : 1;
+    }
+  }
+  std::fprintf(stderr, "magfloorctl: no planner for mover %d answered on DDS domain %u within %.1f s\n", o.mover, domain,
+               o.timeout_s);
+  return 1;
+}
+
+std::string absolute(const std::string& file) { return std::filesystem::absolute(file).string(); }
+
+int cmd_goal(const Options& o, uint32_t domain) {
+  mf::planner::GoalArgs g;
+  if (auto r = mf::planner::parse_goal(o.words, g); !r.ok) {
+    std::fprintf(stderr, "magfloorctl: %s\n", r.error.c_str());
+    return 2;
+  }
+  return send_to_planner(o, domain, mf::msg::CMD_GOAL, g.target, g.mask, "");
+}
+
+int cmd_shape(const Options& o, uint32_t domain, bool record) {
+  std::vector<std::string> shape_words = o.words;
+  std::string prefix;
+  if (record) {
+    if (shape_words.size() < 2) {
+      std::fprintf(stderr, "magfloorctl: record FILE SHAPE ARGS...\n");
+      return 2;
+    }
+    prefix = absolute(shape_words.front()) + " ";
+    shape_words.erase(shape_words.begin());
+  }
+  mf::planner::ShapeRequest shape;
+  if (auto r = mf::planner::parse_shape(shape_words, shape); !r.ok) {
+    std::fprintf(stderr, "magfloorctl: %s\n", r.error.c_str());
+    return 2;
+  }
+  return send_to_planner(o, domain, record ? mf::msg::CMD_RECORD : mf::msg::CMD_SHAPE, mf::planner::Vector6::Zero(), {},
+                         prefix + mf::planner::join_words(shape_words));
+}
+
+int cmd_play(const Options& o, uint32_t domain, bool learn) {
+  if (o.words.size() != 1) {
+    std::fprintf(stderr, "magfloorctl: name one trajectory file\n");
+    return 2;
+  }
+  mf::planner::Vector6 values = mf::planner::Vector6::Zero();
+  values[0] = o.iterations;
+  std::string text = absolute(o.words[0]);
+  if (learn && !o.out_file.empty()) text += " " + absolute(o.out_file);
+  return send_to_planner(o, domain, learn ? mf::msg::CMD_LEARN : mf::msg::CMD_PLAY, values, {}, text);
+}
+
 int cmd_ping(const Options& o, uint32_t domain) {
   auto participant = make_participant(domain);
   mf::dds::Writer<mf::msg::CommandPubSubType> commands(*participant, mf::dds::kCommandTopic);
@@ -246,6 +335,21 @@ int main(int argc, char** argv) {
   events->add_flag("--follow", o.follow, "keep printing new events");
   events->add_flag("--json", o.json, "one JSON object per line");
   app.add_subcommand("ping", "every service answers");
+  app.add_option("--mover", o.mover, "mover id for planner commands")->capture_default_str();
+  auto* goal = app.add_subcommand("goal", "move to a goal: x=10mm y=-5mm z=6mm roll=0.1deg pitch=0deg yaw=90deg");
+  goal->add_option("axes", o.words, "axis=value with its unit")->required();
+  auto* shape = app.add_subcommand("shape", "run a shape: circle r=.. | ellipse rx=.. ry=.. | figure8 rx=.. ry=.. | "
+                                            "rectangle w=.. h=.. | square side=..; v=.. a=.. loops=..");
+  shape->add_option("args", o.words, "shape and its arguments")->required();
+  auto* record = app.add_subcommand("record", "run a shape and record its reference: record FILE SHAPE ARGS...");
+  record->add_option("args", o.words, "file, shape and its arguments")->required();
+  auto* play = app.add_subcommand("play", "play a trajectory file (docs/trajectory-format.md)");
+  play->add_option("file", o.words, "trajectory file")->required();
+  auto* learn = app.add_subcommand("learn", "play a trajectory repeatedly, learning its feed-forward by ILC");
+  learn->add_option("file", o.words, "trajectory file")->required();
+  learn->add_option("--iterations", o.iterations, "runs")->capture_default_str();
+  learn->add_option("--out", o.out_file, "where to save the learned trajectory (default: the file itself)");
+  auto* stop = app.add_subcommand("stop", "stop what the planner runs: decelerate to rest");
   CLI11_PARSE(app, argc, argv);
 
   uint32_t domain = 0;
@@ -260,6 +364,12 @@ int main(int argc, char** argv) {
     if (*status) return cmd_status(o, domain);
     if (*services) return cmd_services(o, domain);
     if (*events) return cmd_events(o, domain);
+    if (*goal) return cmd_goal(o, domain);
+    if (*shape) return cmd_shape(o, domain, false);
+    if (*record) return cmd_shape(o, domain, true);
+    if (*play) return cmd_play(o, domain, false);
+    if (*learn) return cmd_play(o, domain, true);
+    if (*stop) return send_to_planner(o, domain, mf::msg::CMD_STOP, mf::planner::Vector6::Zero(), {}, "");
     return cmd_ping(o, domain);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "magfloorctl: %s\n", e.what());

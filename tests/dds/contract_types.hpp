@@ -21,6 +21,7 @@ void for_each_topic(F&& f) {
   f.template operator()<MoverPosePubSubType>(d::kPoseTopic);
   f.template operator()<SimTruthPubSubType>(d::kSimTruthTopic);
   f.template operator()<ReferencePubSubType>(d::kReferenceTopic);
+  f.template operator()<PlannerStatePubSubType>(d::kPlannerStateTopic);
   f.template operator()<CoilTargetsPubSubType>(d::kCoilTargetsTopic);
   f.template operator()<CoilFeedbackPubSubType>(d::kCoilFeedbackTopic);
   f.template operator()<ControllerStatusPubSubType>(d::kControllerStatusTopic);

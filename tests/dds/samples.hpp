@@ -34,6 +34,11 @@ inline void fill(mf::msg::Reference& s, int k) {
   s.mover_id(2); fill(s.stamp(), k); s.step(1ull << 40 | k); fill(s.position_in_global(), k);
   fill(s.velocity_in_global(), k); fill(s.feedforward_in_global(), k + 1); s.log_run(true); s.run_id(9);
 }
+inline void fill(mf::msg::PlannerState& s, int k) {
+  s.mover_id(1); fill(s.stamp(), k); s.mode(mf::msg::PLANNER_PLAYING); s.run_id(12); s.log_run(true);
+  s.iteration(3); s.iterations_total(10); s.last_mean_abs_error()[0] = 0.0021; s.last_mean_abs_error()[5] = 1e-4;
+  s.detail("learning run 3 of 10");
+}
 inline void fill(mf::msg::CoilTargets& s, int k) {
   s.section_id(5); s.mover_id(0); fill(s.stamp(), k); s.cycle(k); s.enable(true); s.coil_count(96);
   for (int i = 0; i < 96; ++i) s.current_a()[i] = static_cast<float>(0.01 * i - 0.3 * k);

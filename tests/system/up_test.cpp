@@ -60,7 +60,8 @@ TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
   const auto text = ctl({"status"});
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("installation prototype64-camera: 1 section, 64 coils"), std::string::npos) << text.output;
-  EXPECT_NE(text.output.find("movers: none reporting"), std::string::npos) << text.output;
+  // No plant, sensors or controller yet: the mover is known through its planner only.
+  EXPECT_NE(text.output.find("mover 0: no pose  no controller  planner idle"), std::string::npos) << text.output;
 
   const auto json = ctl({"status", "--json"});
   ASSERT_EQ(json.exit_code, 0) << json.output;
@@ -68,10 +69,12 @@ TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
   const auto j = nlohmann::json::parse(line.substr(0, line.find('\n')));
   EXPECT_EQ(j["installation"]["name"], "prototype64-camera");
   EXPECT_EQ(j["installation"]["coils"], 64);
-  ASSERT_FALSE(j["services"].empty());
-  EXPECT_EQ(j["services"][0]["instance"], "supervisor");
-  EXPECT_EQ(j["services"][0]["state"], "active");
-  EXPECT_EQ(j["services"][0]["pid"], supervisor);
+  nlohmann::json sup;
+  for (const auto& s : j["services"])
+    if (s["instance"] == "supervisor") sup = s;
+  ASSERT_FALSE(sup.is_null()) << j.dump();
+  EXPECT_EQ(sup["state"], "active");
+  EXPECT_EQ(sup["pid"], supervisor);
 
   const auto ping = ctl({"ping", "--timeout", "1.5"});
   EXPECT_EQ(ping.exit_code, 0) << ping.output;

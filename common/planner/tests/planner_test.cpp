@@ -159,6 +159,11 @@ TEST_F(PlannerTest, PlaysAFileAfterRampingToItsStartAndLearnsOverRuns) {
   c.ilc.kp[kX] = 1000;
   c.ilc.filter = false;
   planner.configure(c);
+  EXPECT_EQ(planner.play(t, 2).reason, "learning needs the measured pose, and none is arriving");
+  PlannerInputs seen;
+  seen.pose_valid = true;
+  seen.measured = start;
+  planner.update(seen);
   ASSERT_TRUE(planner.play(t, 2).accepted);
   EXPECT_EQ(planner.mode(), Mode::kApproach);
   int summaries = 0;
@@ -176,6 +181,86 @@ TEST_F(PlannerTest, PlaysAFileAfterRampingToItsStartAndLearnsOverRuns) {
   const auto learned = planner.take_learned();
   ASSERT_TRUE(learned.has_value());
   EXPECT_GT(learned->feedforward[100][kX], 0.5);  // pushed towards +x, where the plant lagged
+}
+
+}  // namespace
+}  // namespace mf::planner
+
+namespace mf::planner {
+namespace {
+
+TEST(PlannerLearningOffTheRealTimeThread, HoldsUntilTheUpdateComesBack) {
+  PlannerConfig c;
+  c.inline_ilc = false;
+  c.ilc.kp[kX] = 1000;
+  c.ilc.filter = false;
+  Planner p;
+  p.configure(c);
+  Vector6 start;
+  start << 0, 0, 0.006, 0, 0, 0;
+  p.reset(start);
+  Trajectory t;
+  for (int i = 0; i < 300; ++i) {
+    Vector6 q = start;
+    q[kX] = 0.00001 * i;
+    t.position.push_back(q);
+  }
+  t.feedforward.assign(t.size(), Vector6::Zero());
+  std::vector<Vector6> buffer(t.size());
+  PlannerInputs in;
+  in.pose_valid = true;
+  in.measured = start;
+  p.update(in);
+  ASSERT_TRUE(p.play(t, buffer, 2).accepted);
+  EXPECT_TRUE(t.position.empty());  // swapped in: the caller got the planner's (empty) storage back
+  int holds = 0;
+  for (int step = 0; step < 5000 && (p.mode() != Mode::kIdle || step == 0); ++step) {
+    p.update(in);
+    if (p.learning_update_pending()) {
+      ++holds;
+      for (int k = 0; k < 20; ++k) EXPECT_EQ(p.update(in).mode, Mode::kLearning);  // holds while we compute
+      Trajectory run;
+      std::vector<Vector6> measured;
+      p.take_learning_run(run, measured);
+      ASSERT_EQ(run.size(), 300u);
+      const IlcSummary s = ilc_update(run, measured, c.ilc);
+      p.resume_learning(run, measured, s);
+      ASSERT_TRUE(p.take_iteration_summary().has_value());
+    }
+  }
+  EXPECT_EQ(holds, 2);
+  const auto learned = p.take_learned();
+  ASSERT_TRUE(learned.has_value());
+  EXPECT_EQ(learned->size(), 300u);
+}
+
+}  // namespace
+}  // namespace mf::planner
+
+namespace mf::planner {
+namespace {
+
+TEST(PlannerLearning, AbandonsARunWhenThePoseStopsArriving) {
+  Planner p;
+  PlannerConfig c;
+  p.configure(c);
+  Vector6 start;
+  start << 0, 0, 0.006, 0, 0, 0;
+  p.reset(start);
+  Trajectory t;
+  t.position.assign(200, start);
+  PlannerInputs in;
+  in.pose_valid = true;
+  in.measured = start;
+  p.update(in);
+  ASSERT_TRUE(p.play(t, 3).accepted);
+  for (int i = 0; i < 50; ++i) p.update(in);  // approach (already there) and the start of the run
+  ASSERT_EQ(p.mode(), Mode::kPlaying);
+  for (int i = 0; i < 30; ++i) p.update({});  // the camera lost the mover
+  EXPECT_NE(p.mode(), Mode::kPlaying);
+  const auto why = p.take_abort();
+  ASSERT_TRUE(why.has_value());
+  EXPECT_EQ(why->reason(), "learning run 1 abandoned: no measured pose for 21 steps");
 }
 
 }  // namespace

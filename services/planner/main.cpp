@@ -1,0 +1,345 @@
+// planner: one process per mover. Publishes mf/reference at the planner rate from the common/planner core,
+// answers goal / shape / play / record / learn / stop commands, and publishes its state on mf/planner/state.
+// The 1 kHz thread never blocks: commands reach it through a mailbox it polls with try_lock, file I/O happens on
+// the command and I/O threads.
+#include <pthread.h>
+#include <time.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <future>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/dds/clock.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/planner/arguments.hpp"
+#include "common/planner/from_config.hpp"
+#include "common/service/runtime.hpp"
+#include "common/translate/planner.hpp"
+#include "posePubSubTypes.h"
+#include "referencePubSubTypes.h"
+
+namespace mp = mf::planner;
+
+namespace {
+
+constexpr int64_t kPoseFreshNs = 20'000'000;  // a pose older than this is no measurement for ILC
+
+// A request the 1 kHz thread carries out on the core; the command thread waits for its verdict.
+// Its storage is made and freed by the command thread: the 1 kHz thread only swaps buffers with the core.
+struct Request {
+  enum Kind { kGoal, kShape, kPlay, kStop } kind = kStop;
+  mp::GoalArgs goal;
+  mp::ShapeRequest shape;
+  bool record = false;
+  mp::Trajectory buffer;                // the trajectory to play, or the reserved record buffer
+  std::vector<mp::Vector6> measured;    // measurement storage for a played trajectory
+  int iterations = 0;
+  std::promise<mp::Verdict> verdict;
+};
+
+// Between the 1 kHz thread and the I/O thread (guarded by io_mutex_, which the 1 kHz thread only try_locks).
+struct Exchange {
+  std::optional<mp::Trajectory> recording, learned;  // to be written to output_file
+  std::optional<mp::IlcSummary> summary;
+  bool learning_run_out = false;    // run + measured hold a finished learning run to update
+  bool learning_run_back = false;   // ... updated, with its summary, ready to go back in
+  mp::Trajectory run;
+  std::vector<mp::Vector6> measured;
+  mp::IlcSummary update_summary;
+  std::optional<mp::Planner::Abort> abort;
+  mp::PlannerOutput output;
+  int iteration = 0, iterations_total = 0;
+};
+
+class PlannerService {
+ public:
+  PlannerService(mf::service::Runtime& rt, int mover_index)
+      : rt_(rt),
+        mover_id_(static_cast<uint16_t>(rt.installation().movers(mover_index).id())),
+        reference_(rt.participant(), mf::dds::kReferenceTopic, &rt.events()),
+        state_(rt.participant(), mf::dds::kPlannerStateTopic, &rt.events()),
+        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()) {
+    auto config = mp::planner_config(rt.installation());
+    config.inline_ilc = false;  // the ILC update runs on the I/O thread, not the 1 kHz one
+    ilc_ = config.ilc;
+    step_s_ = config.step_s;
+    core_.configure(config);
+    core_.reset(mp::start_pose(rt.installation(), mover_index));
+  }
+
+  int run() {
+    rt_.on_command([this](const mf::msg::Command& c) { return on_command(c); });
+    std::thread io([this] { io_loop(); });
+    std::thread rt_thread([this] { realtime_loop(); });
+    rt_.set_state(mf::service::Lifecycle::kActive, fmt::format("mover {} at {:.0f} Hz", mover_id_, 1.0 / core_.config().step_s));
+    while (!rt_.wait_for_stop(std::chrono::milliseconds(500))) {
+    }
+    rt_thread.join();
+    io_cv_.notify_all();
+    io.join();
+    return 0;
+  }
+
+ private:
+  mf::service::CommandResult on_command(const mf::msg::Command& c) {
+    if (c.mover_id() >= 0 && c.mover_id() != mover_id_) return {false, "not this mover"};
+    auto req = std::make_unique<Request>();
+    const auto words = mp::split_words(c.text().to_string());
+    std::string out_file;
+    switch (c.kind()) {
+      case mf::msg::CMD_GOAL:
+        req->kind = Request::kGoal;
+        for (int a = 0; a < 6; ++a) {
+          req->goal.mask[a] = c.axis_mask()[a];
+          req->goal.target[a] = c.values()[a];
+        }
+        break;
+      case mf::msg::CMD_SHAPE:
+      case mf::msg::CMD_RECORD: {
+        req->kind = Request::kShape;
+        std::vector<std::string> shape_words = words;
+        if (c.kind() == mf::msg::CMD_RECORD) {  // "FILE shape ..."
+          if (words.size() < 2) return {false, "record needs a file and a shape"};
+          out_file = words[0];
+          shape_words.erase(shape_words.begin());
+          req->record = true;
+        }
+        if (auto r = mp::parse_shape(shape_words, req->shape); !r.ok) return {false, r.error};
+        if (req->record) {
+          const size_t steps = mp::Planner::record_steps(req->shape, core_config_step());
+          req->buffer.position.reserve(steps);
+          req->buffer.feedforward.reserve(steps);
+        }
+        break;
+      }
+      case mf::msg::CMD_PLAY:
+      case mf::msg::CMD_LEARN:
+        req->kind = Request::kPlay;
+        if (words.empty()) return {false, "name a trajectory file"};
+        try {
+          req->buffer = mp::read_trajectory(words[0]);
+        } catch (const std::exception& e) {
+          return {false, e.what()};
+        }
+        req->measured.resize(req->buffer.size());
+        if (c.kind() == mf::msg::CMD_LEARN) {
+          req->iterations = static_cast<int>(c.values()[0]);
+          if (req->iterations < 1) return {false, "learn needs at least one iteration"};
+          out_file = words.size() > 1 ? words[1] : words[0];  // learned efforts saved back
+        }
+        break;
+      case mf::msg::CMD_STOP:
+        req->kind = Request::kStop;
+        break;
+      default:
+        return {false, "the planner does not handle this command"};
+    }
+    auto verdict = req->verdict.get_future();
+    {
+      std::lock_guard lock(mailbox_mutex_);
+      mailbox_ = req.get();
+    }
+    if (verdict.wait_for(std::chrono::seconds(1)) != std::future_status::ready) {
+      std::lock_guard lock(mailbox_mutex_);
+      if (mailbox_ == req.get()) {
+        mailbox_ = nullptr;
+        return {false, "the planner's 1 kHz loop did not take the command"};
+      }
+      verdict.wait();  // taken just now: it is being applied
+    }
+    const mp::Verdict v = verdict.get();
+    if (v.accepted && !out_file.empty()) {
+      std::lock_guard lock(io_mutex_);
+      output_file_ = out_file;
+    }
+    if (!v.accepted) {
+      mf::dds::EventRecord e;
+      e.severity = mf::dds::EventSeverity::kWarning;
+      e.kind = mf::dds::EventKind::kCommandRefused;
+      e.mover_id = mover_id_;
+      e.text = "planner refused: " + v.reason;
+      rt_.events().post(e);
+    }
+    return {v.accepted, v.reason};
+  }
+
+  void apply(Request& r) {
+    mp::Verdict v{true, "stopping"};
+    switch (r.kind) {
+      case Request::kGoal: v = core_.goal(r.goal.target, r.goal.mask); break;
+      case Request::kShape: v = core_.shape(r.shape, r.record ? &r.buffer : nullptr); break;
+      case Request::kPlay: v = core_.play(r.buffer, r.measured, r.iterations); break;
+      case Request::kStop: core_.stop(); break;
+    }
+    r.verdict.set_value(v);
+  }
+
+  void realtime_loop() {
+    const int64_t period_ns = static_cast<int64_t>(core_.config().step_s * 1e9);
+    timespec next{};
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    mf::msg::Reference msg;
+    msg.mover_id(mover_id_);
+    mf::msg::MoverPose pose;
+    mp::PlannerInputs in;
+    int64_t last_pose_ns = 0;
+    mp::Mode last_mode = core_.mode();
+    uint32_t last_run = 0;
+    int last_iteration = 0;
+    while (!rt_.stop_requested()) {
+      if (mailbox_mutex_.try_lock()) {  // never wait for the command thread
+        Request* req = mailbox_;
+        mailbox_ = nullptr;
+        if (req) apply(*req);
+        mailbox_mutex_.unlock();
+      }
+      const int64_t now = mf::dds::wall_ns();
+      while (poses_.take(pose)) {
+        if (pose.mover_id() != mover_id_) continue;
+        in.pose_valid = false;
+        mf::translate::pose_input(pose, in);
+        if (in.pose_valid) last_pose_ns = now;
+      }
+      in.pose_valid = now - last_pose_ns < kPoseFreshNs;
+      const auto& out = core_.update(in);
+      mf::translate::to_reference(out, now, msg);
+      reference_.write(msg);
+      hand_over_results();
+      if (out.mode != last_mode || out.run_id != last_run || core_.iteration() != last_iteration) {
+        last_mode = out.mode;
+        last_run = out.run_id;
+        last_iteration = core_.iteration();
+        publish_state_ = true;
+        io_cv_.notify_one();
+      }
+      next.tv_nsec += period_ns;
+      while (next.tv_nsec >= 1'000'000'000) {
+        next.tv_nsec -= 1'000'000'000;
+        ++next.tv_sec;
+      }
+      timespec now_ts{};
+      clock_gettime(CLOCK_MONOTONIC, &now_ts);
+      if (now_ts.tv_sec > next.tv_sec || (now_ts.tv_sec == next.tv_sec && now_ts.tv_nsec > next.tv_nsec)) ++overruns_;
+      else clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    }
+  }
+
+  // Results the core made this step go to the I/O thread; if it is busy, they wait for the next step.
+  void hand_over_results() {
+    if (!io_mutex_.try_lock()) return;
+    auto& x = exchange_;
+    if (!x.recording)
+      if (auto rec = core_.take_recording()) x.recording = std::move(rec);
+    if (!x.learned)
+      if (auto learned = core_.take_learned()) x.learned = std::move(learned);
+    if (auto s = core_.take_iteration_summary()) x.summary = s;
+    if (auto why = core_.take_abort()) x.abort = why;
+    if (core_.learning_update_pending() && !x.learning_run_out && !x.learning_run_back) {
+      core_.take_learning_run(x.run, x.measured);
+      x.learning_run_out = true;
+    }
+    if (x.learning_run_back) {
+      core_.resume_learning(x.run, x.measured, x.update_summary);
+      x.learning_run_back = false;
+    }
+    x.output = core_.output();
+    x.iteration = core_.iteration();
+    x.iterations_total = core_.iterations_total();
+    io_mutex_.unlock();
+  }
+
+  void io_loop() {
+    std::unique_lock lock(io_mutex_);
+    std::optional<mp::IlcSummary> last_summary;
+    auto& x = exchange_;
+    while (!rt_.stop_requested()) {
+      io_cv_.wait_for(lock, std::chrono::milliseconds(20));
+      if (x.learning_run_out) {  // eq. 7.3 and the FFT filter, off the 1 kHz thread
+        x.update_summary = mp::ilc_update(x.run, x.measured, ilc_);
+        x.learning_run_out = false;
+        x.learning_run_back = true;
+      }
+      if (x.abort) {
+        mf::dds::EventRecord ev;
+        ev.severity = mf::dds::EventSeverity::kWarning;
+        ev.kind = mf::dds::EventKind::kModeChange;
+        ev.mover_id = mover_id_;
+        ev.text = x.abort->reason();
+        rt_.events().post(ev);
+        x.abort.reset();
+      }
+      if (x.summary) {
+        last_summary = x.summary;
+        const auto& e = x.summary->mean_abs_error;
+        spdlog::info("learning run {} done: mean |error| x {:.3f} y {:.3f} z {:.3f} mm, yaw {:.4f} deg", x.summary->run,
+                     e[0] * 1e3, e[1] * 1e3, e[2] * 1e3, e[5] * 180 / M_PI);
+        x.summary.reset();
+        publish_state_ = true;
+      }
+      for (auto* t : {&x.recording, &x.learned}) {
+        if (!*t) continue;
+        try {
+          mp::write_trajectory(output_file_, **t);
+          spdlog::info("trajectory of {} steps written to {}", (*t)->size(), output_file_);
+        } catch (const std::exception& ex) {
+          mf::dds::EventRecord ev;
+          ev.severity = mf::dds::EventSeverity::kError;
+          ev.text = ex.what();
+          rt_.events().post(ev);
+        }
+        t->reset();
+      }
+      if (publish_state_.exchange(false)) {
+        mf::msg::PlannerState s;
+        mf::translate::to_planner_state(mover_id_, x.output, x.iteration, x.iterations_total, last_summary,
+                                        mf::dds::wall_ns(), s);
+        state_.write(s);
+      }
+    }
+  }
+
+  double core_config_step() const { return step_s_; }
+
+  mf::service::Runtime& rt_;
+  uint16_t mover_id_;
+  mp::Planner core_;
+  mf::dds::Writer<mf::msg::ReferencePubSubType> reference_;
+  mf::dds::Writer<mf::msg::PlannerStatePubSubType> state_;
+  mf::dds::Reader<mf::msg::MoverPosePubSubType> poses_;
+  mp::IlcSettings ilc_;
+  double step_s_ = 0.001;
+  std::mutex mailbox_mutex_;
+  Request* mailbox_ = nullptr;
+  std::mutex io_mutex_;
+  std::condition_variable io_cv_;
+  Exchange exchange_;
+  std::string output_file_;
+  std::atomic<bool> publish_state_{true};
+  std::atomic<uint64_t> overruns_{0};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int mover = 0;
+  return mf::service::Runtime::main(
+      argc, argv, "planner", [&](CLI::App& app) { app.add_option("--mover", mover, "mover id")->capture_default_str(); },
+      [&](mf::service::Runtime& rt) {
+        int index = -1;
+        for (int i = 0; i < rt.installation().movers_size(); ++i)
+          if (static_cast<int>(rt.installation().movers(i).id()) == mover) index = i;
+        if (index < 0) {
+          spdlog::error("mover {} is not in installation {}", mover, rt.installation().name());
+          return 2;
+        }
+        PlannerService service(rt, index);
+        return service.run();
+      });
+}

@@ -1,0 +1,169 @@
+// The planner as a process: mf/reference at 1 kHz, goals and shapes from magfloorctl, refusals with reasons,
+// recording, playing and learning trajectory files, its state on mf/planner/state.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <thread>
+
+#include "common/dds/clock.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/planner/trajectory.hpp"
+#include "posePubSubTypes.h"
+#include "referencePubSubTypes.h"
+#include "tests/support/process.hpp"
+
+namespace mf::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+Result ctl(std::vector<std::string> args) {
+  std::vector<std::string> argv{bin_path("magfloorctl")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.insert(argv.end(), {"--domain", std::to_string(test_domain_id()), "--timeout", "5"});
+  Process p(argv);
+  const int status = p.wait(20s);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
+}
+
+class PlannerService : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    planner_ = std::make_unique<Process>(std::vector<std::string>{
+        bin_path("magfloor-planner"), "--installation", "prototype64-camera", "--domain", std::to_string(test_domain_id())});
+    mf::dds::ParticipantOptions o;
+    o.domain_id = test_domain_id();
+    o.name = "test/planner";
+    participant_ = std::make_unique<mf::dds::Participant>(o);
+    references_ = std::make_unique<mf::dds::Reader<mf::msg::ReferencePubSubType>>(*participant_, mf::dds::kReferenceTopic);
+    ASSERT_TRUE(next_reference(10s)) << planner_->output();
+  }
+  void TearDown() override {
+    stop_poses_ = true;
+    if (pose_thread_.joinable()) pose_thread_.join();
+    planner_->signal(SIGTERM);
+    const int status = planner_->wait(10s);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << planner_->output();
+    references_.reset();
+    participant_.reset();
+    clean_dds_shared_memory();
+  }
+  bool next_reference(std::chrono::milliseconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      if (references_->wait_for_data(20ms) && references_->take(last_)) return true;
+    }
+    return false;
+  }
+  // Reads references until `pred` holds; false on timeout.
+  template <class Pred>
+  bool until(Pred pred, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end)
+      if (next_reference(100ms) && pred(last_)) return true;
+    return false;
+  }
+  // A stand-in plant: the pose is the reference 7 ms late.
+  void start_poses() {
+    pose_thread_ = std::thread([this] {
+      mf::dds::Writer<mf::msg::MoverPosePubSubType> poses(*participant_, mf::dds::kPoseTopic);
+      mf::dds::Reader<mf::msg::ReferencePubSubType> refs(*participant_, mf::dds::kReferenceTopic);
+      std::deque<mf::msg::Pose6> delay;
+      mf::msg::Reference r;
+      mf::msg::MoverPose p;
+      p.mover_id(0);
+      p.valid(true);
+      p.source(mf::msg::POSE_SOURCE_CAMERA);
+      uint32_t frame = 0;
+      while (!stop_poses_) {
+        if (!refs.wait_for_data(20ms) || !refs.take_latest(r)) continue;
+        delay.push_back(r.position_in_global());
+        if (delay.size() < 8) continue;
+        p.pose_in_global(delay.front());
+        delay.pop_front();
+        p.frame_number(++frame);
+        poses.write(p);
+      }
+    });
+  }
+
+  std::unique_ptr<Process> planner_;
+  std::unique_ptr<mf::dds::Participant> participant_;
+  std::unique_ptr<mf::dds::Reader<mf::msg::ReferencePubSubType>> references_;
+  mf::msg::Reference last_;
+  std::thread pose_thread_;
+  std::atomic<bool> stop_poses_{false};
+};
+
+TEST_F(PlannerService, PublishesAt1kHzFromTheRestingPlaceAtLevitationHeight) {
+  EXPECT_DOUBLE_EQ(last_.position_in_global().z_m(), 0.006);
+  EXPECT_DOUBLE_EQ(last_.position_in_global().x_m(), 0.0);
+  const uint64_t first = last_.step();
+  std::this_thread::sleep_for(1s);
+  ASSERT_TRUE(next_reference(1s));
+  const double rate = static_cast<double>(last_.step() - first) / 1.0;
+  EXPECT_GT(rate, 900);
+  EXPECT_LT(rate, 1150);
+}
+
+TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
+  const auto ok = ctl({"goal", "x=20mm", "y=-10mm"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(until([](const auto& r) { return r.position_in_global().x_m() == 0.02 && r.position_in_global().y_m() == -0.01; }, 5s));
+  const auto refused = ctl({"goal", "x=200mm"});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.output.find("past the stator's edge"), std::string::npos) << refused.output;
+  ASSERT_TRUE(next_reference(1s));
+  EXPECT_EQ(last_.position_in_global().x_m(), 0.02);
+  const auto no_unit = ctl({"goal", "x=20"});
+  EXPECT_EQ(no_unit.exit_code, 2);
+  EXPECT_NE(no_unit.output.find("give a unit"), std::string::npos);
+}
+
+TEST_F(PlannerService, RecordsAShapePlaysItAndLearnsFromThePose) {
+  const std::string file = "/tmp/mf_planner_test_" + std::to_string(test_domain_id()) + ".txt";
+  const auto rec = ctl({"record", file, "circle", "r=30mm", "v=100mm/s"});
+  ASSERT_EQ(rec.exit_code, 0) << rec.output;
+  ASSERT_TRUE(until([](const auto& r) { return r.log_run(); }, 3s));
+  const uint32_t run = last_.run_id();
+  ASSERT_TRUE(until([](const auto& r) { return !r.log_run(); }, 10s));
+  std::this_thread::sleep_for(300ms);  // the I/O thread writes the file
+  const auto t = mf::planner::read_trajectory(file);
+  EXPECT_GT(t.size(), 1500u);
+  EXPECT_NEAR(t.position.back()[0], 0.0, 1e-9);
+
+  const auto refused = ctl({"learn", file, "--iterations", "2"});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.output.find("learning needs the measured pose"), std::string::npos) << refused.output;
+
+  start_poses();
+  std::this_thread::sleep_for(300ms);
+  const std::string learned = file + ".learned";
+  const auto learn = ctl({"learn", file, "--iterations", "2", "--out", learned});
+  ASSERT_EQ(learn.exit_code, 0) << learn.output;
+  ASSERT_TRUE(until([&](const auto& r) { return r.log_run() && r.run_id() > run; }, 3s));
+  // Two runs of ~2 s each, with the update in between.
+  const auto deadline = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(learned)) std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(std::filesystem::exists(learned)) << planner_->output();
+  const auto l = mf::planner::read_trajectory(learned);
+  double effort = 0;
+  for (const auto& f : l.feedforward) effort = std::max(effort, f.cwiseAbs().maxCoeff());
+  EXPECT_GT(effort, 0.0);  // the delayed plant left errors to learn from
+  EXPECT_NE(planner_->output().find("learning run 2 done"), std::string::npos) << planner_->output();
+  std::filesystem::remove(file);
+  std::filesystem::remove(learned);
+}
+
+}  // namespace
+}  // namespace mf::testing
