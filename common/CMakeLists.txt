@@ -1,5 +1,6 @@
 add_subdirectory(config)
 add_subdirectory(status)
+add_subdirectory(stator)
 add_subdirectory(planner)
 add_subdirectory(translate)
 add_subdirectory(dds)

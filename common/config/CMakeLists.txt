@@ -5,7 +5,7 @@ target_link_libraries(magfloor_config_proto PUBLIC protobuf::libprotobuf)
 target_include_directories(magfloor_config_proto SYSTEM PUBLIC ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 
 magfloor_library(magfloor_config
-  SOURCES loader.cpp validate.cpp field_path.cpp
+  SOURCES loader.cpp validate.cpp field_path.cpp parameters.cpp
   DEPS magfloor_config_proto fmt::fmt)
 target_compile_definitions(magfloor_config PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
 

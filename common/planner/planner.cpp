@@ -344,7 +344,12 @@ const PlannerOutput& Planner::update(const PlannerInputs& in) {
       out_.position = playing_.position[i];
       out_.velocity = (out_.position - prev) / config_.step_s;
       out_.feedforward = playing_.feedforward[i];
-      measured_[i] = in.pose_valid ? in.measured : (i > 0 ? measured_[i - 1] : out_.position);
+      if (in.pose_valid) {
+        measured_[i] = in.measured;
+        if (coil_heights_) measured_[i][kZ] -= coil_heights_->height_at(out_.position[kX], out_.position[kY]);  // §7.3
+      } else {
+        measured_[i] = i > 0 ? measured_[i - 1] : out_.position;
+      }
       pose_missing_steps_ = in.pose_valid ? 0 : pose_missing_steps_ + 1;
       if (iterations_total_ > 0 && pose_missing_steps_ > 20) {  // learning from held values would learn nonsense
         aborted_ = Abort{iteration_, pose_missing_steps_};

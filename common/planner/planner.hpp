@@ -14,6 +14,7 @@
 #include "common/planner/trajectory.hpp"
 #include "common/planner/types.hpp"
 #include "common/planner/vector_ramp.hpp"
+#include "common/stator/coil_map.hpp"
 
 namespace mf::planner {
 
@@ -52,7 +53,7 @@ struct Verdict {
 
 struct PlannerInputs {
   bool pose_valid = false;             // a fresh measured pose this step
-  Vector6 measured = Vector6::Zero();  // for ILC; z already height-corrected where the installation needs it
+  Vector6 measured = Vector6::Zero();  // the measured pose, for ILC
 };
 
 struct PlannerOutput {
@@ -69,6 +70,9 @@ class Planner {
  public:
   void configure(const PlannerConfig& config);
   const PlannerConfig& config() const { return config_; }
+  // The measured coil heights (§4.4.2): ILC compares the z reference with the measured z less the coil height at
+  // the reference's x-y (the estimated levitation gap). Null: heights taken as zero.
+  void set_coil_heights(const mf::stator::CoilMap* map) { coil_heights_ = map; }
   // The current reference becomes `pose`, at rest.
   void reset(const Vector6& pose);
 
@@ -150,6 +154,7 @@ class Planner {
   bool pose_valid_ = false;     // the last update's input
   int pose_missing_steps_ = 0;  // consecutive steps of a learning run without a measured pose
   std::optional<Abort> aborted_;
+  const mf::stator::CoilMap* coil_heights_ = nullptr;
   std::optional<Trajectory> learned_;
 };
 

@@ -350,6 +350,12 @@ int main(int argc, char** argv) {
   learn->add_option("--iterations", o.iterations, "runs")->capture_default_str();
   learn->add_option("--out", o.out_file, "where to save the learned trajectory (default: the file itself)");
   auto* stop = app.add_subcommand("stop", "stop what the planner runs: decelerate to rest");
+  std::string parameter;
+  double value = 0;
+  auto* set = app.add_subcommand("set", "change a parameter of a running planner: set planner.max_speed_m_per_s 0.5 "
+                                        "(SI, the unit is in the name; bounds as in the schema)");
+  set->add_option("parameter", parameter, "path in the installation schema")->required();
+  set->add_option("value", value, "new value, SI")->required();
   CLI11_PARSE(app, argc, argv);
 
   uint32_t domain = 0;
@@ -370,6 +376,11 @@ int main(int argc, char** argv) {
     if (*play) return cmd_play(o, domain, false);
     if (*learn) return cmd_play(o, domain, true);
     if (*stop) return send_to_planner(o, domain, mf::msg::CMD_STOP, mf::planner::Vector6::Zero(), {}, "");
+    if (*set) {
+      mf::planner::Vector6 v = mf::planner::Vector6::Zero();
+      v[0] = value;
+      return send_to_planner(o, domain, mf::msg::CMD_SET_PARAMETER, v, {}, parameter);
+    }
     return cmd_ping(o, domain);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "magfloorctl: %s\n", e.what());

@@ -18,6 +18,7 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/config/parameters.hpp"
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
 #include "common/service/runtime.hpp"
@@ -34,7 +35,8 @@ constexpr int64_t kPoseFreshNs = 20'000'000;  // a pose older than this is no me
 // A request the 1 kHz thread carries out on the core; the command thread waits for its verdict.
 // Its storage is made and freed by the command thread: the 1 kHz thread only swaps buffers with the core.
 struct Request {
-  enum Kind { kGoal, kShape, kPlay, kStop } kind = kStop;
+  enum Kind { kGoal, kShape, kPlay, kStop, kConfigure } kind = kStop;
+  mp::PlannerConfig config;
   mp::GoalArgs goal;
   mp::ShapeRequest shape;
   bool record = false;
@@ -63,6 +65,7 @@ class PlannerService {
   PlannerService(mf::service::Runtime& rt, int mover_index)
       : rt_(rt),
         mover_id_(static_cast<uint16_t>(rt.installation().movers(mover_index).id())),
+        installation_(rt.installation()),
         reference_(rt.participant(), mf::dds::kReferenceTopic, &rt.events()),
         state_(rt.participant(), mf::dds::kPlannerStateTopic, &rt.events()),
         poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()) {
@@ -71,6 +74,8 @@ class PlannerService {
     ilc_ = config.ilc;
     step_s_ = config.step_s;
     core_.configure(config);
+    coil_map_ = mf::stator::CoilMap::from_config(rt.installation().stator());
+    core_.set_coil_heights(&coil_map_);
     core_.reset(mp::start_pose(rt.installation(), mover_index));
   }
 
@@ -138,6 +143,17 @@ class PlannerService {
       case mf::msg::CMD_STOP:
         req->kind = Request::kStop;
         break;
+      case mf::msg::CMD_SET_PARAMETER: {
+        const std::string path = c.text().to_string();
+        if (path.rfind("planner.", 0) != 0) return {false, "the planner sets planner.* parameters only"};
+        if (auto why = mf::config::set_parameter(installation_, path, c.values()[0]); !why.empty()) return {false, why};
+        req->kind = Request::kConfigure;
+        req->config = mp::planner_config(installation_);
+        req->config.inline_ilc = false;
+        std::lock_guard lock(io_mutex_);
+        ilc_ = req->config.ilc;
+        break;
+      }
       default:
         return {false, "the planner does not handle this command"};
     }
@@ -177,6 +193,10 @@ class PlannerService {
       case Request::kShape: v = core_.shape(r.shape, r.record ? &r.buffer : nullptr); break;
       case Request::kPlay: v = core_.play(r.buffer, r.measured, r.iterations); break;
       case Request::kStop: core_.stop(); break;
+      case Request::kConfigure:
+        core_.configure(r.config);
+        v = {true, "applied"};
+        break;
     }
     r.verdict.set_value(v);
   }
@@ -309,6 +329,8 @@ class PlannerService {
 
   mf::service::Runtime& rt_;
   uint16_t mover_id_;
+  mf::config::Installation installation_;  // with the parameters changed since start (command thread only)
+  mf::stator::CoilMap coil_map_;
   mp::Planner core_;
   mf::dds::Writer<mf::msg::ReferencePubSubType> reference_;
   mf::dds::Writer<mf::msg::PlannerStatePubSubType> state_;

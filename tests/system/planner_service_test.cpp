@@ -130,6 +130,21 @@ TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
   EXPECT_NE(no_unit.output.find("give a unit"), std::string::npos);
 }
 
+TEST_F(PlannerService, ParametersChangeWithinTheirBoundsOnly) {
+  const auto refused = ctl({"set", "planner.max_speed_m_per_s", "9"});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.output.find("value 9 m/s is above the maximum 5 m/s"), std::string::npos) << refused.output;
+  const auto ok = ctl({"set", "planner.max_speed_m_per_s", "0.05"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  ASSERT_EQ(ctl({"goal", "x=100mm"}).exit_code, 0);
+  double top = 0;
+  until([&](const auto& r) {
+    top = std::max(top, r.velocity_in_global().x());
+    return r.position_in_global().x_m() == 0.1;
+  }, 5s);
+  EXPECT_NEAR(top, 0.05, 1e-9);
+}
+
 TEST_F(PlannerService, RecordsAShapePlaysItAndLearnsFromThePose) {
   const std::string file = "/tmp/mf_planner_test_" + std::to_string(test_domain_id()) + ".txt";
   const auto rec = ctl({"record", file, "circle", "r=30mm", "v=100mm/s"});

@@ -180,3 +180,33 @@ TEST(FieldPath, FindsRepeatedIndicesAndNesting) {
 
 }  // namespace
 }  // namespace mf::config
+
+#include <cmath>
+
+#include "common/config/parameters.hpp"
+
+namespace mf::config {
+namespace {
+
+TEST(Parameters, SetsAValueWithinItsBounds) {
+  Installation inst = load_installation_file(kConfigDir / "prototype64-camera.textproto");
+  EXPECT_EQ(set_parameter(inst, "planner.max_speed_m_per_s", 0.5), "");
+  EXPECT_DOUBLE_EQ(inst.planner().max_speed_m_per_s(), 0.5);
+  EXPECT_EQ(set_parameter(inst, "planner.ilc.kp.x", 2000), "");
+  EXPECT_DOUBLE_EQ(inst.planner().ilc().kp().x(), 2000);
+}
+
+TEST(Parameters, RefusesWithTheReasonAndLeavesTheInstallationAlone) {
+  Installation inst = load_installation_file(kConfigDir / "prototype64-camera.textproto");
+  EXPECT_EQ(set_parameter(inst, "planner.max_speed_m_per_s", 9),
+            "field 'planner.max_speed_m_per_s': value 9 m/s is above the maximum 5 m/s");
+  EXPECT_DOUBLE_EQ(inst.planner().max_speed_m_per_s(), 0.3);
+  EXPECT_EQ(set_parameter(inst, "planner.max_sped", 1), "no parameter 'planner.max_sped' in the installation schema");
+  EXPECT_EQ(set_parameter(inst, "planner", 1), "'planner' is a group of parameters, not one");
+  EXPECT_EQ(set_parameter(inst, "planner.max_step_m", std::nan("")), "'planner.max_step_m': value is not a finite number");
+  EXPECT_EQ(set_parameter(inst, "planner.acceleration_m_per_s2", -1),
+            "field 'planner.acceleration_m_per_s2': value -1 m/s^2 must be greater than 0");
+}
+
+}  // namespace
+}  // namespace mf::config

@@ -265,3 +265,42 @@ TEST(PlannerLearning, AbandonsARunWhenThePoseStopsArriving) {
 
 }  // namespace
 }  // namespace mf::planner
+
+namespace mf::planner {
+namespace {
+
+TEST(PlannerLearning, ComparesZWithTheHeightCorrectedMeasurement) {
+  // One coil 2 mm high under the whole path: a mover measured 2 mm higher than its reference is on target.
+  mf::config::Stator st;
+  auto* sec = st.add_sections();
+  sec->set_id(0);
+  sec->set_rows(1);
+  sec->set_cols(1);
+  auto* c = sec->mutable_measured()->add_coil();
+  c->set_z_m(0.002);
+  const auto map = mf::stator::CoilMap::from_config(st);
+  PlannerConfig cfg;
+  cfg.ilc.kp[kZ] = 1000;
+  cfg.ilc.filter = false;
+  Planner p;
+  p.configure(cfg);
+  p.set_coil_heights(&map);
+  Vector6 start;
+  start << 0, 0, 0.006, 0, 0, 0;
+  p.reset(start);
+  PlannerInputs in;
+  in.pose_valid = true;
+  in.measured = start;
+  in.measured[kZ] = 0.008;  // gap 6 mm over a coil 2 mm high
+  p.update(in);
+  Trajectory t;
+  t.position.assign(100, start);
+  ASSERT_TRUE(p.play(t, 1).accepted);
+  for (int i = 0; i < 1000 && p.mode() != Mode::kIdle; ++i) p.update(in);
+  const auto s = p.take_iteration_summary();
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(s->mean_abs_error[kZ], 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace mf::planner
