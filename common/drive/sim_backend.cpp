@@ -55,7 +55,8 @@ void SimSectionBackend::cycle(const DriveCommand* commands, DriveFeedback* feedb
     }
     d.previous_control = cmd.control_word;
     const bool run = d.state == DriveState::kOperationEnabled;
-    // Target ticks through this drive's own scaling (the +-2 % of §3.4.1); a swapped mapping crosses outputs.
+    // Target ticks through this drive's own scaling (the +-2 % of §3.4.1); a swapped mapping sends each output's
+    // target to the other output.
     double target[2];
     for (int o = 0; o < 2; ++o) {
       const int src = d.fault == InjectedFault::kSwappedOutputs ? 1 - o : o;
@@ -76,10 +77,9 @@ void SimSectionBackend::cycle(const DriveCommand* commands, DriveFeedback* feedb
     f.state = d.state;
     f.status_word = status_word(d.state);
     f.fault_code = d.fault_code;
-    for (int o = 0; o < 2; ++o) {
-      const int src = d.fault == InjectedFault::kSwappedOutputs ? 1 - o : o;
-      f.actual_ticks[src] = static_cast<int32_t>(std::lround(d.out[o].current_a() * params_.ticks_per_a));
-      f.voltage_v[src] = static_cast<float>(d.out[o].voltage_v());
+    for (int o = 0; o < 2; ++o) {  // reported by the output it is measured on
+      f.actual_ticks[o] = static_cast<int32_t>(std::lround(d.out[o].current_a() * params_.ticks_per_a));
+      f.voltage_v[o] = static_cast<float>(d.out[o].voltage_v());
     }
     f.bus_voltage_v = static_cast<float>(bus_voltage_);
   }
