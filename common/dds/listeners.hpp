@@ -11,6 +11,10 @@
 
 namespace mf::dds {
 
+// A stopped stream misses its deadline every period: the first miss is reported at once, then at most one event
+// a second carries the running count (the counters themselves are always exact). Lost samples likewise.
+inline constexpr int64_t kRepeatReportIntervalNs = 1'000'000'000;
+
 class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
  public:
   WriterHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}
@@ -30,11 +34,14 @@ class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
   std::string topic_;
   EventSink* events_;
   EntityHealth health_;
+  int64_t last_deadline_report_ns_ = 0;
 };
 
 class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  ReaderHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}
+  // `report_lost` false: a content-filtered reader, for which Fast DDS counts every filtered-out sample as lost.
+  ReaderHealthListener(std::string topic, EventSink* events, bool report_lost = true)
+      : topic_(std::move(topic)), events_(events), report_lost_(report_lost) {}
   EntityHealth& health() { return health_; }
   const EntityHealth& health() const { return health_; }
 
@@ -54,6 +61,9 @@ class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
   std::string topic_;
   EventSink* events_;
   EntityHealth health_;
+  bool report_lost_;
+  int64_t last_lost_report_ns_ = 0;
+  int64_t last_deadline_report_ns_ = 0;
 };
 
 }  // namespace mf::dds

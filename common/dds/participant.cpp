@@ -8,6 +8,7 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "common/dds/section_filter.hpp"
 #include "common/dds/type_objects.hpp"
 
 #ifndef MAGFLOOR_SOURCE_ROOT
@@ -72,6 +73,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   if (!participant_)
     throw DdsError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +
                    " with profile '" + options.profile + "'");
+  participant_->register_content_filter_factory(kSectionFilterClass, &section_filter_factory());
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("could not create a publisher or subscriber");
@@ -80,6 +82,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
 Participant::~Participant() {
   if (!participant_) return;
   participant_->delete_contained_entities();
+  participant_->unregister_content_filter_factory(kSectionFilterClass);
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
@@ -95,10 +98,13 @@ fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport&
 
 fdds::ContentFilteredTopic* Participant::filtered_topic(fdds::Topic* related, const std::string& filter_name,
                                                         const std::string& expression,
-                                                        const std::vector<std::string>& parameters) {
+                                                        const std::vector<std::string>& parameters,
+                                                        const std::string& filter_class) {
   if (auto it = filtered_.find(filter_name); it != filtered_.end()) return it->second;
   fdds::ContentFilteredTopic* cft =
-      participant_->create_contentfilteredtopic(filter_name, related, expression, parameters);
+      filter_class.empty()
+          ? participant_->create_contentfilteredtopic(filter_name, related, expression, parameters)
+          : participant_->create_contentfilteredtopic(filter_name, related, expression, parameters, filter_class.c_str());
   if (!cft) throw DdsError("could not create content filter '" + expression + "' on " + related->get_name());
   filtered_[filter_name] = cft;
   return cft;

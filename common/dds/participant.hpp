@@ -57,11 +57,13 @@ class Participant {
     return make_topic(key, type);
   }
 
-  // A ContentFilteredTopic over `related` (DDS SQL filter, e.g. "section_id = %0").
+  // A ContentFilteredTopic over `related`: DDS SQL (filter_class empty, e.g. "section_id = %0") or a registered
+  // filter class (section_filter.hpp).
   eprosima::fastdds::dds::ContentFilteredTopic* filtered_topic(eprosima::fastdds::dds::Topic* related,
                                                                const std::string& filter_name,
                                                                const std::string& expression,
-                                                               const std::vector<std::string>& parameters);
+                                                               const std::vector<std::string>& parameters,
+                                                               const std::string& filter_class = "");
 
  private:
   eprosima::fastdds::dds::Topic* make_topic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);

@@ -23,6 +23,7 @@ struct ContentFilter {
   std::string name;                     // unique per participant, e.g. "mf/coil_targets/section3"
   std::string expression;               // DDS SQL, e.g. "section_id = %0"
   std::vector<std::string> parameters;
+  std::string filter_class;             // empty: DDS SQL; else a registered filter class
 };
 
 template <class PubSubT>
@@ -34,11 +35,13 @@ class Reader {
   Reader(Participant& participant, const TopicSpec& spec, EventSink* events = nullptr,
          const ContentFilter* filter = nullptr, const QosOverride& override_qos = {})
       : subscriber_(participant.subscriber()),
-        listener_(std::make_unique<ReaderHealthListener>(std::string(spec.name), events)) {
+        listener_(std::make_unique<ReaderHealthListener>(std::string(spec.name), events, filter == nullptr)) {
     namespace fdds = eprosima::fastdds::dds;
     fdds::Topic* topic = participant.topic<PubSubT>(spec.name);
     fdds::TopicDescription* description = topic;
-    if (filter) description = participant.filtered_topic(topic, filter->name, filter->expression, filter->parameters);
+    if (filter)
+      description = participant.filtered_topic(topic, filter->name, filter->expression, filter->parameters,
+                                               filter->filter_class);
     fdds::DataReaderQos qos;
     if (subscriber_->get_datareader_qos_from_profile(std::string(spec.reader_profile), qos) != ReturnCode_t::RETCODE_OK)
       throw DdsError("reader profile '" + std::string(spec.reader_profile) + "' is not in the QoS file");
@@ -101,10 +104,10 @@ class Reader {
   Data scratch_{};
 };
 
-// The filter an amplifier uses to receive its own section's targets only.
+// The filter an amplifier uses to receive its own section's samples only (section_filter.hpp).
 inline ContentFilter section_filter(const TopicSpec& spec, unsigned section_id) {
   return {std::string(spec.name) + "/section" + std::to_string(section_id), "section_id = %0",
-          {std::to_string(section_id)}};
+          {std::to_string(section_id)}, "MAGFLOOR_SECTION"};
 }
 
 }  // namespace mf::dds

@@ -1,4 +1,4 @@
-magfloor_library(magfloor_translate SOURCES events.cpp status.cpp planner.cpp
-  DEPS magfloor_idl magfloor_status magfloor_config_proto magfloor_planner)
+magfloor_library(magfloor_translate SOURCES events.cpp status.cpp planner.cpp amplifier.cpp
+  DEPS magfloor_idl magfloor_status magfloor_config_proto magfloor_planner magfloor_drive)
 magfloor_gtest(translate_test SOURCES tests/events_test.cpp tests/status_test.cpp
   DEPS magfloor_translate magfloor_config)

@@ -206,21 +206,23 @@ int cmd_events(const Options& o, uint32_t domain) {
   return 0;
 }
 
-// Sends one command to the planner of a mover and waits for its verdict: exit 0 accepted, 1 refused or no answer.
-int send_to_planner(const Options& o, uint32_t domain, mf::msg::CommandKind kind, const mf::planner::Vector6& values,
-                    const std::array<bool, 6>& mask, const std::string& text) {
+// Sends one command and prints each answer; exit 0 if `expected` services accepted it, 1 if any refused or fewer
+// answered within the timeout.
+int send_command(const Options& o, uint32_t domain, const std::string& service, int section, int expected,
+                 mf::msg::CommandKind kind, const mf::planner::Vector6& values, const std::array<bool, 6>& mask,
+                 const std::string& text) {
   auto participant = make_participant(domain);
   mf::dds::Writer<mf::msg::CommandPubSubType> commands(*participant, mf::dds::kCommandTopic);
   mf::dds::Reader<mf::msg::CommandReplyPubSubType> replies(*participant, mf::dds::kCommandReplyTopic);
   const auto until = std::chrono::steady_clock::now() + timeout_of(o);
-  if (!commands.wait_for_readers(1, timeout_of(o))) return no_answer(domain, o);
+  if (!commands.wait_for_readers(expected, timeout_of(o))) return no_answer(domain, o);
   std::this_thread::sleep_for(200ms);  // let every service's command reader match
   mf::msg::Command cmd;
   cmd.request_id(static_cast<uint64_t>(mf::dds::wall_ns()));
   cmd.sender(participant->name());
-  cmd.target_service("planner");
-  cmd.mover_id(static_cast<int16_t>(o.mover));
-  cmd.section_id(-1);
+  cmd.target_service(service);
+  cmd.mover_id(static_cast<int16_t>(service == "planner" ? o.mover : -1));
+  cmd.section_id(static_cast<int16_t>(section));
   cmd.kind(kind);
   for (int a = 0; a < 6; ++a) {
     cmd.values()[a] = values[a];
@@ -228,18 +230,42 @@ int send_to_planner(const Options& o, uint32_t domain, mf::msg::CommandKind kind
   }
   cmd.text(text);
   commands.write(cmd);
-  while (std::chrono::steady_clock::now() < until) {
+  int answers = 0, refused = 0;
+  while (answers < expected && std::chrono::steady_clock::now() < until) {
     replies.wait_for_data(50ms);
     mf::msg::CommandReply r;
     while (replies.take(r)) {
       if (r.request_id() != cmd.request_id()) continue;
+      if (!r.accepted() && r.message() == "not this section") continue;
+      ++answers;
+      refused += !r.accepted();
       std::printf("%s: %s %s\n", r.responder().c_str(), r.accepted() ? "accepted," : "refused:", r.message().c_str());
-      return r.accepted() ? 0 : 1;
     }
   }
-  std::fprintf(stderr, "magfloorctl: no planner for mover %d answered on DDS domain %u within %.1f s\n", o.mover, domain,
-               o.timeout_s);
-  return 1;
+  std::fflush(stdout);
+  if (answers < expected) {
+    std::fprintf(stderr, "magfloorctl: %d of %d %s services answered on DDS domain %u within %.1f s\n", answers, expected,
+                 service.c_str(), domain, o.timeout_s);
+    return 1;
+  }
+  return refused ? 1 : 0;
+}
+
+int send_to_planner(const Options& o, uint32_t domain, mf::msg::CommandKind kind, const mf::planner::Vector6& values,
+                    const std::array<bool, 6>& mask, const std::string& text) {
+  return send_command(o, domain, "planner", -1, 1, kind, values, mask, text);
+}
+
+// One answer from each amplifier addressed: the given section, or every section of the installation.
+int send_to_amplifiers(const Options& o, uint32_t domain, int section, mf::msg::CommandKind kind, const std::string& text) {
+  int expected = 1;
+  if (section < 0) {
+    const auto file = o.config_file.empty()
+                          ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
+                          : o.config_file;
+    expected = mf::config::load_installation_file(file).stator().sections_size();
+  }
+  return send_command(o, domain, "amplifier", section, expected, kind, mf::planner::Vector6::Zero(), {}, text);
 }
 
 std::string absolute(const std::string& file) { return std::filesystem::absolute(file).string(); }
@@ -350,6 +376,17 @@ int main(int argc, char** argv) {
   learn->add_option("--iterations", o.iterations, "runs")->capture_default_str();
   learn->add_option("--out", o.out_file, "where to save the learned trajectory (default: the file itself)");
   auto* stop = app.add_subcommand("stop", "stop what the planner runs: decelerate to rest");
+  int section = -1;
+  std::string drives_action;
+  auto* drives = app.add_subcommand("drives", "the amplifiers' drives: drives on | off | reset [--section K]");
+  drives->add_option("action", drives_action, "on, off or reset")->required()->check(CLI::IsMember({"on", "off", "reset"}));
+  drives->add_option("--section", section, "one section (default: all)");
+  auto* selftest = app.add_subcommand("selftest", "the automated amplifier test of §3.4.1 [--section K]");
+  selftest->add_option("--section", section, "one section (default: all)");
+  auto* simfault = app.add_subcommand("simfault", "inject a drive fault into the simulation: simfault --section K DRIVE KIND");
+  simfault->add_option("--section", section, "section")->required();
+  simfault->add_option("args", o.words, "drive number and fault: open-output1, open-output2, swapped-outputs, "
+                                       "never-enables, lost-communication")->required();
   std::string parameter;
   double value = 0;
   auto* set = app.add_subcommand("set", "change a parameter of a running planner: set planner.max_speed_m_per_s 0.5 "
@@ -376,6 +413,18 @@ int main(int argc, char** argv) {
     if (*play) return cmd_play(o, domain, false);
     if (*learn) return cmd_play(o, domain, true);
     if (*stop) return send_to_planner(o, domain, mf::msg::CMD_STOP, mf::planner::Vector6::Zero(), {}, "");
+    if (*drives) {
+      const auto kind = drives_action == "on" ? mf::msg::CMD_DRIVER_ENABLE
+                        : drives_action == "off" ? mf::msg::CMD_DRIVER_DISABLE
+                                                 : mf::msg::CMD_RESET;
+      return send_to_amplifiers(o, domain, section, kind, "");
+    }
+    if (*selftest) {
+      Options longer = o;
+      longer.timeout_s = std::max(o.timeout_s, 15.0);
+      return send_to_amplifiers(longer, domain, section, mf::msg::CMD_SELF_TEST, "");
+    }
+    if (*simfault) return send_to_amplifiers(o, domain, section, mf::msg::CMD_SIM_FAULT, mf::planner::join_words(o.words));
     if (*set) {
       mf::planner::Vector6 v = mf::planner::Vector6::Zero();
       v[0] = value;

@@ -74,8 +74,8 @@ TEST_F(ContractTest, SectionFilterDeliversOnlyThatSection) {
     if (!reader.wait_for_data(50ms)) continue;
     while (reader.take(t)) (t.section_id() == 3 ? received : other)++;
   }
-  // Writer-side filtering over shared memory delivers most, not all, of the 1000 (best effort): see the issue notes.
-  EXPECT_GT(received, 300);
+  // 1000 written in that second; the section filter (section_filter.hpp) lets the writer filter cheaply.
+  EXPECT_GT(received, 900);
   EXPECT_EQ(other, 0);
 }
 

@@ -64,7 +64,13 @@ int run_publish_targets(mf::dds::Participant& p, int sections) {
   for (uint64_t cycle = 0; !g_stop; ++cycle) {
     sample.cycle(cycle);
     for (int s = 0; s < sections; ++s) {
+      // A pattern of its own for every section: 0.1 A * (section + 1) + 1 mA * coil.
       sample.section_id(static_cast<uint16_t>(s));
+      // Like a controller that re-enables after a shut-off: enable drops for one cycle every 0.5 s, so a section
+      // that went fail-safe (a stall of this shared machine) comes back.
+      sample.enable(cycle % 500 != 0);
+      for (int i = 0; i < sample.coil_count(); ++i)
+        sample.current_a()[i] = static_cast<float>(0.1 * (s + 1) + 0.001 * i);
       writer.write(sample);
     }
     next += std::chrono::milliseconds(1);

@@ -5,3 +5,7 @@ add_dependencies(system_up_test magfloor-launch magfloor-supervisor magfloorctl)
 magfloor_gtest(planner_service_test SOURCES planner_service_test.cpp
   DEPS magfloor_test_support magfloor_dds magfloor_planner LABELS service TIMEOUT 180)
 add_dependencies(planner_service_test magfloor-planner magfloorctl)
+
+magfloor_gtest(amplifier_system_test SOURCES amplifier_test.cpp
+  DEPS magfloor_test_support magfloor_dds LABELS system TIMEOUT 240)
+add_dependencies(amplifier_system_test magfloor-amplifier magfloorctl mf-dds-peer)

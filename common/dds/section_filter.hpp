@@ -1,0 +1,15 @@
+#pragma once
+// A content filter on the section of a keyed, section-first sample (mf/coil_targets, mf/coil_feedback): it reads
+// the uint16 section_id straight from the serialized sample. Fast DDS 2.9's default SQL filter evaluates through
+// DynamicData; with eight sections at 1 kHz its filtered readers received well under half their samples. Every
+// MagFloor participant registers this one, so writers filter for their readers.
+#include <fastdds/dds/topic/IContentFilterFactory.hpp>
+
+namespace mf::dds {
+
+inline constexpr const char* kSectionFilterClass = "MAGFLOOR_SECTION";
+
+// Expression: "section_id = %0"; parameter 0: the section id.
+eprosima::fastdds::dds::IContentFilterFactory& section_filter_factory();
+
+}  // namespace mf::dds

@@ -1,0 +1,320 @@
+// amplifier: one process per stator section, meant for the rack PC beside it (thesis §3.2-3.4). Takes the
+// section's coil targets from DDS (a ContentFilteredTopic on section_id), drives them through the section backend
+// at the fieldbus rate (2 kHz), publishes mf/coil_feedback, and keeps the section safe: the fail-safe of
+// common/drive/section_controller when targets or the controller go away, clamps, faults, the self-test.
+// Backend here: the simulation (common/drive/sim_backend); an EtherCAT master implements the same seam.
+#include <time.h>
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "coilsPubSubTypes.h"
+#include "common/dds/clock.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/drive/sim_backend.hpp"
+#include "common/drive/supply.hpp"
+#include "common/service/runtime.hpp"
+#include "common/translate/amplifier.hpp"
+#include "controllerPubSubTypes.h"
+
+namespace md = mf::drive;
+
+namespace {
+
+struct SectionSetup {
+  md::SectionConfig section;
+  md::SimBackendParams backend;
+  md::SupplyParams supply;
+  int partner = -1;  // another section on the same supply (the MagFloor: two a supply), -1 if none
+};
+
+// Throws std::runtime_error if the section is not in the installation.
+SectionSetup setup_for(const mf::config::Installation& inst, int section_id) {
+  const mf::config::Section* sec = nullptr;
+  for (const auto& s : inst.stator().sections())
+    if (static_cast<int>(s.id()) == section_id) sec = &s;
+  if (!sec) throw std::runtime_error(fmt::format("section {} is not in installation {}", section_id, inst.name()));
+  const auto& a = inst.amplifier();
+  SectionSetup s;
+  s.section.section_id = section_id;
+  s.section.coil_count = static_cast<int>(sec->rows() * sec->cols());
+  s.section.ticks_per_a = a.ticks_per_a();
+  s.section.target_limit_a = a.target_limit_a();
+  s.section.failsafe_ramp_s = a.failsafe_ramp_s();
+  s.section.target_deadline_s = a.target_deadline_s();
+  s.section.cycle_s = 1.0 / a.ethercat_rate_hz();
+  s.backend.drives = s.section.drive_count();
+  s.backend.ticks_per_a = a.ticks_per_a();
+  s.backend.calibration_tolerance = a.calibration_tolerance();
+  s.backend.cycle_s = s.section.cycle_s;
+  s.backend.seed = inst.simulation().seed() * 1000 + static_cast<uint64_t>(section_id);
+  s.backend.loop.kp_v_per_a = a.pi_kp_v_per_a();
+  s.backend.loop.ki_v_per_a_s = a.pi_ki_v_per_a_s();
+  s.backend.loop.period_s = 1.0 / a.pi_rate_hz();
+  s.backend.loop.voltage_limit_v = a.output_voltage_limit_v();
+  s.backend.loop.fuse_a = a.fuse_current_a();
+  s.backend.loop.resistance_ohm = inst.stator().coil().resistance_ohm();
+  s.backend.loop.inductance_h = inst.stator().coil().inductance_h();
+  for (const auto& ps : inst.stator().power_supplies())
+    if (ps.id() == sec->power_supply()) s.supply = {ps.voltage_v(), ps.current_limit_a(), 0.001};
+  for (const auto& other : inst.stator().sections())
+    if (other.id() != sec->id() && other.power_supply() == sec->power_supply()) s.partner = static_cast<int>(other.id());
+  return s;
+}
+
+md::InjectedFault parse_fault(const std::string& name) {
+  if (name == "open-output1") return md::InjectedFault::kOpenOutput1;
+  if (name == "open-output2") return md::InjectedFault::kOpenOutput2;
+  if (name == "swapped-outputs") return md::InjectedFault::kSwappedOutputs;
+  if (name == "never-enables") return md::InjectedFault::kNeverEnables;
+  if (name == "lost-communication") return md::InjectedFault::kLostCommunication;
+  return md::InjectedFault::kNone;
+}
+
+class AmplifierService {
+ public:
+  AmplifierService(mf::service::Runtime& rt, const SectionSetup& s)
+      : rt_(rt),
+        setup_(s),
+        backend_(s.backend),
+        filter_(mf::dds::section_filter(mf::dds::kCoilTargetsTopic, static_cast<unsigned>(s.section.section_id))),
+        targets_(rt.participant(), mf::dds::kCoilTargetsTopic, &rt.events(), &filter_,
+                 [&](auto& q) {  // the deadline is the installation's (fetched profile, then overridden)
+                   const auto ns = static_cast<int64_t>(s.section.target_deadline_s * 1e9);
+                   q.deadline().period = eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1'000'000'000),
+                                                                       static_cast<uint32_t>(ns % 1'000'000'000));
+                 }),
+        controller_(rt.participant(), mf::dds::kControllerStatusTopic, nullptr),
+        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()) {
+    section_.configure(s.section);
+    supply_.configure(s.supply);
+    if (s.partner >= 0) {
+      partner_filter_ = mf::dds::section_filter(mf::dds::kCoilFeedbackTopic, static_cast<unsigned>(s.partner));
+      partner_.emplace(rt.participant(), mf::dds::kCoilFeedbackTopic, nullptr, &*partner_filter_);
+    }
+  }
+
+  int run() {
+    rt_.on_command([this](const mf::msg::Command& c) { return on_command(c); });
+    std::thread loop([this] { realtime_loop(); });
+    rt_.set_state(mf::service::Lifecycle::kActive,
+                  fmt::format("section {}: {} coils, {} drives", setup_.section.section_id, setup_.section.coil_count,
+                              setup_.section.drive_count()));
+    while (!rt_.wait_for_stop(std::chrono::milliseconds(2))) {
+      report_events();
+      log_state_change();
+    }
+    loop.join();
+    report_events();
+    return 0;
+  }
+
+ private:
+  mf::service::CommandResult on_command(const mf::msg::Command& c) {
+    if (c.section_id() >= 0 && c.section_id() != setup_.section.section_id) return {false, "not this section"};
+    switch (c.kind()) {
+      case mf::msg::CMD_DRIVER_ENABLE: drives_on_ = true; return {true, "drives enabling"};
+      case mf::msg::CMD_DRIVER_DISABLE: drives_off_ = true; return {true, "drives disabled"};
+      case mf::msg::CMD_RESET:
+        fault_reset_ = true;
+        return {true, "fault reset"};
+      case mf::msg::CMD_SELF_TEST: {
+        self_test_done_ = false;
+        self_test_ = true;
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (!self_test_done_ && std::chrono::steady_clock::now() < until)
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (!self_test_done_) return {false, "the self-test did not finish within 10 s"};
+        return self_test_summary();
+      }
+      case mf::msg::CMD_SIM_FAULT: {
+        const auto text = c.text().to_string();
+        const auto space = text.find(' ');
+        const int drive = std::atoi(text.c_str());
+        const auto fault = space == std::string::npos ? md::InjectedFault::kNone : parse_fault(text.substr(space + 1));
+        if (fault == md::InjectedFault::kNone || drive < 0 || drive >= setup_.section.drive_count())
+          return {false, "sim fault: DRIVE open-output1|open-output2|swapped-outputs|never-enables|lost-communication"};
+        std::lock_guard lock(inject_mutex_);
+        inject_drive_ = drive;
+        inject_fault_ = fault;
+        return {true, "injected"};
+      }
+      default: return {false, "the amplifier does not handle this command"};
+    }
+  }
+
+  mf::service::CommandResult self_test_summary() {
+    const auto& t = section_.self_test();
+    std::string failures;
+    for (int d = 0; d < t.drive_count(); ++d)
+      if (!t.verdict(d).passed) failures += fmt::format("{}drive {}: {}", failures.empty() ? "" : "; ", d, t.verdict(d).reason);
+    spdlog::info("self-test of section {}: {} of {} drives passed{}{}", setup_.section.section_id,
+                 t.drive_count() - t.failed(), t.drive_count(), failures.empty() ? "" : ": ", failures);
+    if (t.failed() == 0) return {true, fmt::format("all {} drives passed", t.drive_count())};
+    return {false, fmt::format("{} of {} drives failed: {}", t.failed(), t.drive_count(), failures)};
+  }
+
+  void realtime_loop() {
+    const auto period_ns = static_cast<int64_t>(setup_.section.cycle_s * 1e9);
+    const int drives = setup_.section.drive_count();
+    std::array<md::DriveFeedback, md::kMaxDrives> fb{};
+    mf::msg::CoilTargets targets;
+    mf::msg::CoilFeedback msg, partner_msg;
+    mf::msg::ControllerStatus status;
+    double partner_current = 0, own_current = 0, bus = setup_.supply.voltage_v;
+    uint64_t cycle = 0, deadline_seen = 0;
+    int published_state = -1;
+    timespec next{};
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    while (!rt_.stop_requested()) {
+      md::SectionInputs in;
+      in.now_ns = mf::dds::monotonic_ns();
+      in.new_targets = targets_.take_latest(targets);
+      const uint64_t missed = targets_.health().deadline_missed;
+      in.deadline_missed = missed != deadline_seen && !in.new_targets;
+      deadline_seen = missed;
+      in.target_a = targets.current_a().data();
+      in.target_enable = targets.enable();
+      in.target_cycle = targets.cycle();
+      while (controller_.take(status)) {
+      }
+      const auto live = controller_.health();
+      in.controller_alive = (live.liveliness_lost == 0 && live.liveliness_regained == 0) ||
+                            live.liveliness_regained > live.liveliness_lost;
+      in.request_drives_on = drives_on_.exchange(false);
+      in.request_drives_off = drives_off_.exchange(false);
+      in.request_fault_reset = fault_reset_.exchange(false);
+      in.request_self_test = self_test_.exchange(false);
+      if (in.request_fault_reset) supply_.reset();  // the operator resets the supply with the drives
+      if (inject_mutex_.try_lock()) {
+        if (inject_drive_ >= 0) backend_.inject(inject_drive_, inject_fault_);
+        inject_drive_ = -1;
+        inject_mutex_.unlock();
+      }
+      const auto& out = section_.update(in, fb.data());
+      const int64_t sent_ns = mf::dds::wall_ns();
+      backend_.cycle(out.commands.data(), fb.data());
+      // The supply (simulated with the drives): this section's draw plus its partner's.
+      if (partner_) {
+        while (partner_->take(partner_msg)) partner_current = partner_msg.supply_current_a();
+      }
+      own_current = md::section_supply_current_a(fb.data(), drives, bus, setup_.section.ticks_per_a);
+      bus = supply_.update(own_current + partner_current, setup_.section.cycle_s);
+      backend_.set_bus_voltage(bus);
+      // Feedback at 1 kHz, every other fieldbus cycle (the topic's rate is 1-2 kHz): the controller runs at 1 kHz,
+      // and on one machine eight sections at 2 kHz would cost more than they tell. A state change goes out at once.
+      const bool changed = static_cast<int>(out.state) != published_state;
+      if (++cycle % 2 == 0 || changed) {
+        mf::translate::to_coil_feedback(setup_.section, out, fb.data(), cycle, sent_ns, mf::dds::wall_ns(), own_current, msg);
+        feedback_.write(msg);
+        published_state = static_cast<int>(out.state);
+      }
+      collect_events(out.events, out.state);
+      next.tv_nsec += period_ns;
+      while (next.tv_nsec >= 1'000'000'000) {
+        next.tv_nsec -= 1'000'000'000;
+        ++next.tv_sec;
+      }
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    }
+  }
+
+  // The fieldbus thread only raises flags; report_events() (the main thread) turns them into mf/events.
+  void collect_events(const md::SectionEvents& e, md::SectionState state) {
+    if (e.failsafe_deadline) ev_deadline_ = true;
+    if (e.failsafe_liveliness) ev_liveliness_ = true;
+    if (e.resumed) ev_resumed_ = true;
+    if (e.fault) {
+      ev_fault_drive_ = e.first_faulted_drive;
+      ev_fault_ = true;
+    }
+    if (e.non_finite) {
+      ev_bad_coil_ = e.first_bad_coil;
+      ev_non_finite_ = true;
+    }
+    if (e.self_test_done) self_test_done_ = true;
+    state_ = static_cast<int>(state);
+  }
+
+  void log_state_change() {
+    const int now = state_.load();
+    if (now == logged_state_) return;
+    spdlog::info("section {}: {} -> {}", setup_.section.section_id,
+                 md::section_state_name(static_cast<md::SectionState>(logged_state_)),
+                 md::section_state_name(static_cast<md::SectionState>(now)));
+    logged_state_ = now;
+  }
+
+  void report_events() {
+    const int id = setup_.section.section_id;
+    auto post = [&](mf::dds::EventSeverity sev, mf::dds::EventKind kind, std::string text) {
+      mf::dds::EventRecord e;
+      e.severity = sev;
+      e.kind = kind;
+      e.section_id = id;
+      e.topic = std::string(mf::dds::kCoilTargetsTopic.name);
+      e.text = std::move(text);
+      rt_.events().post(std::move(e));
+    };
+    if (ev_deadline_.exchange(false))
+      post(mf::dds::EventSeverity::kShutoff, mf::dds::EventKind::kFailsafe,
+           fmt::format("section {} fail-safe: no targets within {:.0f} ms, every coil ramped to 0 A", id,
+                       setup_.section.target_deadline_s * 1e3));
+    if (ev_liveliness_.exchange(false))
+      post(mf::dds::EventSeverity::kShutoff, mf::dds::EventKind::kFailsafe,
+           fmt::format("section {} fail-safe: the controller's liveliness was lost, every coil ramped to 0 A", id));
+    if (ev_resumed_.exchange(false))
+      post(mf::dds::EventSeverity::kInfo, mf::dds::EventKind::kModeChange, fmt::format("section {} resumed", id));
+    if (ev_fault_.exchange(false))
+      post(mf::dds::EventSeverity::kShutoff, mf::dds::EventKind::kFault,
+           fmt::format("section {} fault: drive {} faulted (supply {}); 0 A until a fault reset", id, ev_fault_drive_.load(),
+                       supply_.tripped() ? "cut out" : "on"));
+    if (ev_non_finite_.exchange(false))
+      post(mf::dds::EventSeverity::kError, mf::dds::EventKind::kFault,
+           fmt::format("section {}: a non-finite target for coil {} was set to 0 A", id, ev_bad_coil_.load()));
+  }
+
+  mf::service::Runtime& rt_;
+  SectionSetup setup_;
+  md::SimSectionBackend backend_;
+  md::SectionController section_;
+  md::SupplyModel supply_;
+  mf::dds::ContentFilter filter_;
+  mf::dds::Reader<mf::msg::CoilTargetsPubSubType> targets_;
+  mf::dds::Reader<mf::msg::ControllerStatusPubSubType> controller_;
+  mf::dds::Writer<mf::msg::CoilFeedbackPubSubType> feedback_;
+  std::optional<mf::dds::ContentFilter> partner_filter_;
+  std::optional<mf::dds::Reader<mf::msg::CoilFeedbackPubSubType>> partner_;
+  std::atomic<bool> drives_on_{false}, drives_off_{false}, fault_reset_{false}, self_test_{false}, self_test_done_{false};
+  std::atomic<bool> ev_deadline_{false}, ev_liveliness_{false}, ev_resumed_{false}, ev_fault_{false}, ev_non_finite_{false};
+  std::atomic<int> ev_fault_drive_{-1}, ev_bad_coil_{-1}, state_{0};
+  int logged_state_ = 0;
+  std::mutex inject_mutex_;
+  int inject_drive_ = -1;
+  md::InjectedFault inject_fault_ = md::InjectedFault::kNone;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int section = -1;
+  return mf::service::Runtime::main(
+      argc, argv, "amplifier",
+      [&](CLI::App& app) { app.add_option("--section", section, "stator section id")->required(); },
+      [&](mf::service::Runtime& rt) {
+        SectionSetup setup;
+        try {
+          setup = setup_for(rt.installation(), section);
+        } catch (const std::exception& e) {
+          spdlog::error("{}", e.what());
+          return 2;
+        }
+        AmplifierService service(rt, setup);
+        return service.run();
+      });
+}
