@@ -1,5 +1,6 @@
 add_subdirectory(config)
 add_subdirectory(status)
+add_subdirectory(realtime)
 add_subdirectory(stator)
 add_subdirectory(drive)
 add_subdirectory(planner)

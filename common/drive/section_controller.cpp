@@ -51,8 +51,10 @@ const SectionOutputs& SectionController::update(const SectionInputs& in, const D
   if (in.request_drives_off) drives_on_ = false;
   if (in.request_fault_reset) fault_reset_cycles_ = 2;
 
-  // Targets: check each (§4.3.1 limit; a non-finite value is a fault upstream) and keep them.
-  if (in.new_targets && in.target_a) {
+  // Targets: check each (§4.3.1 limit; a non-finite value is a fault upstream) and keep them. A sample that
+  // repeats the last cycle is not fresh: a stuck writer (or a transport replaying it) does not hold the deadline.
+  const bool fresh = in.new_targets && in.target_a && !(ever_received_ && in.target_cycle == out_.applied_target_cycle);
+  if (fresh) {
     last_target_ns_ = in.now_ns;
     ever_received_ = true;
     if (!in.target_enable) seen_disable_since_failsafe_ = true;

@@ -35,7 +35,7 @@ struct SectionInputs {
   bool new_targets = false;           // a sample of this section's targets arrived this cycle
   const float* target_a = nullptr;    // its currents, coil_count of them
   bool target_enable = false;         // the controller's enable flag in it
-  uint64_t target_cycle = 0;
+  uint64_t target_cycle = 0;          // the controller's cycle counter: a repeated value is not a new sample
   bool deadline_missed = false;       // DDS reported a missed deadline since the last cycle
   bool controller_alive = true;       // liveliness of the controller
   bool request_drives_on = false;     // operator: enable / disable the drives (edges)

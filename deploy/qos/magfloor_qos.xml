@@ -33,6 +33,18 @@
       </rtps>
     </participant>
 
+    <!-- This host only, UDP on loopback without shared memory: what processes see across hosts, and immune to the
+         shared-memory port a SIGKILLed peer can leave locked for a second (Fast DDS's zombie-port recovery). -->
+    <participant profile_name="magfloor_localhost_udp">
+      <rtps>
+        <userTransports><transport_id>magfloor_udp_loopback</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config><leaseDuration><sec>4</sec></leaseDuration><leaseAnnouncement><sec>1</sec></leaseAnnouncement></discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- Deployment across hosts: UDP on every interface, simple multicast discovery, no shared memory. -->
     <participant profile_name="magfloor_lan">
       <rtps>

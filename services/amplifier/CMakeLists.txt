@@ -1,1 +1,1 @@
-magfloor_service(magfloor-amplifier SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_drive)
+magfloor_service(magfloor-amplifier SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_drive magfloor_realtime)

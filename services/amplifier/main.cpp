@@ -18,6 +18,7 @@
 #include "common/dds/writer.hpp"
 #include "common/drive/sim_backend.hpp"
 #include "common/drive/supply.hpp"
+#include "common/realtime/triple_buffer.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/amplifier.hpp"
 #include "controllerPubSubTypes.h"
@@ -101,6 +102,8 @@ class AmplifierService {
 
   int run() {
     rt_.on_command([this](const mf::msg::Command& c) { return on_command(c); });
+    std::thread receive([this] { receive_loop(); });
+    std::thread publish([this] { publish_loop(); });
     std::thread loop([this] { realtime_loop(); });
     rt_.set_state(mf::service::Lifecycle::kActive,
                   fmt::format("section {}: {} coils, {} drives", setup_.section.section_id, setup_.section.coil_count,
@@ -110,8 +113,40 @@ class AmplifierService {
       log_state_change();
     }
     loop.join();
+    receive.join();
+    publish.join();
     report_events();
     return 0;
+  }
+
+  // DDS in, on its own thread: the newest own-section targets, the controller's liveliness, the partner's draw.
+  void receive_loop() {
+    mf::msg::CoilTargets t;
+    mf::msg::CoilFeedback partner_msg;
+    mf::msg::ControllerStatus status;
+    while (!rt_.stop_requested()) {
+      if (targets_.wait_for_data(std::chrono::milliseconds(5)) && targets_.take_latest(t)) {
+        inbox_.write_slot() = t;
+        inbox_.publish();
+      }
+      while (controller_.take(status)) {
+      }
+      const auto live = controller_.health();
+      controller_alive_ = (live.liveliness_lost == 0 && live.liveliness_regained == 0) ||
+                          live.liveliness_regained > live.liveliness_lost;
+      deadline_missed_total_ = targets_.health().deadline_missed;
+      if (partner_)
+        while (partner_->take(partner_msg)) partner_current_ = partner_msg.supply_current_a();
+    }
+  }
+
+  // DDS out, on its own thread: whatever feedback the fieldbus thread last handed over.
+  void publish_loop() {
+    mf::msg::CoilFeedback msg;
+    while (!rt_.stop_requested()) {
+      if (outbox_.take(msg)) feedback_.write(msg);
+      else std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
   }
 
  private:
@@ -164,9 +199,7 @@ class AmplifierService {
     const int drives = setup_.section.drive_count();
     std::array<md::DriveFeedback, md::kMaxDrives> fb{};
     mf::msg::CoilTargets targets;
-    mf::msg::CoilFeedback msg, partner_msg;
-    mf::msg::ControllerStatus status;
-    double partner_current = 0, own_current = 0, bus = setup_.supply.voltage_v;
+    double own_current = 0, bus = setup_.supply.voltage_v;
     uint64_t cycle = 0, deadline_seen = 0;
     int published_state = -1;
     timespec next{};
@@ -174,18 +207,14 @@ class AmplifierService {
     while (!rt_.stop_requested()) {
       md::SectionInputs in;
       in.now_ns = mf::dds::monotonic_ns();
-      in.new_targets = targets_.take_latest(targets);
-      const uint64_t missed = targets_.health().deadline_missed;
-      in.deadline_missed = missed != deadline_seen && !in.new_targets;
-      deadline_seen = missed;
+      in.new_targets = inbox_.take(targets);  // never waits: DDS runs on receive_loop()
       in.target_a = targets.current_a().data();
       in.target_enable = targets.enable();
       in.target_cycle = targets.cycle();
-      while (controller_.take(status)) {
-      }
-      const auto live = controller_.health();
-      in.controller_alive = (live.liveliness_lost == 0 && live.liveliness_regained == 0) ||
-                            live.liveliness_regained > live.liveliness_lost;
+      const uint64_t missed = deadline_missed_total_.load();
+      in.deadline_missed = missed != deadline_seen && !in.new_targets;
+      deadline_seen = missed;
+      in.controller_alive = controller_alive_.load();
       in.request_drives_on = drives_on_.exchange(false);
       in.request_drives_off = drives_off_.exchange(false);
       in.request_fault_reset = fault_reset_.exchange(false);
@@ -200,18 +229,16 @@ class AmplifierService {
       const int64_t sent_ns = mf::dds::wall_ns();
       backend_.cycle(out.commands.data(), fb.data());
       // The supply (simulated with the drives): this section's draw plus its partner's.
-      if (partner_) {
-        while (partner_->take(partner_msg)) partner_current = partner_msg.supply_current_a();
-      }
       own_current = md::section_supply_current_a(fb.data(), drives, bus, setup_.section.ticks_per_a);
-      bus = supply_.update(own_current + partner_current, setup_.section.cycle_s);
+      bus = supply_.update(own_current + partner_current_.load(), setup_.section.cycle_s);
       backend_.set_bus_voltage(bus);
       // Feedback at 1 kHz, every other fieldbus cycle (the topic's rate is 1-2 kHz): the controller runs at 1 kHz,
       // and on one machine eight sections at 2 kHz would cost more than they tell. A state change goes out at once.
       const bool changed = static_cast<int>(out.state) != published_state;
       if (++cycle % 2 == 0 || changed) {
-        mf::translate::to_coil_feedback(setup_.section, out, fb.data(), cycle, sent_ns, mf::dds::wall_ns(), own_current, msg);
-        feedback_.write(msg);
+        mf::translate::to_coil_feedback(setup_.section, out, fb.data(), cycle, sent_ns, mf::dds::wall_ns(), own_current,
+                                        outbox_.write_slot());
+        outbox_.publish();
         published_state = static_cast<int>(out.state);
       }
       collect_events(out.events, out.state);
@@ -294,6 +321,11 @@ class AmplifierService {
   std::atomic<bool> ev_deadline_{false}, ev_liveliness_{false}, ev_resumed_{false}, ev_fault_{false}, ev_non_finite_{false};
   std::atomic<int> ev_fault_drive_{-1}, ev_bad_coil_{-1}, state_{0};
   int logged_state_ = 0;
+  mf::realtime::TripleBuffer<mf::msg::CoilTargets> inbox_;
+  mf::realtime::TripleBuffer<mf::msg::CoilFeedback> outbox_;
+  std::atomic<bool> controller_alive_{true};
+  std::atomic<uint64_t> deadline_missed_total_{0};
+  std::atomic<double> partner_current_{0};
   std::mutex inject_mutex_;
   int inject_drive_ = -1;
   md::InjectedFault inject_fault_ = md::InjectedFault::kNone;

@@ -62,6 +62,7 @@ std::unique_ptr<mf::dds::Participant> make_participant(uint32_t domain) {
   mf::dds::ParticipantOptions p;
   p.domain_id = domain;
   p.name = "magfloorctl/" + std::to_string(getpid());
+  if (const char* profile = std::getenv("MAGFLOOR_DDS_PROFILE"); profile && *profile) p.profile = profile;
   return std::make_unique<mf::dds::Participant>(p);
 }
 
@@ -315,10 +316,13 @@ int cmd_ping(const Options& o, uint32_t domain) {
   auto participant = make_participant(domain);
   mf::dds::Writer<mf::msg::CommandPubSubType> commands(*participant, mf::dds::kCommandTopic);
   mf::dds::Reader<mf::msg::CommandReplyPubSubType> replies(*participant, mf::dds::kCommandReplyTopic);
+  // Reliable, volatile: wait until every service that announced itself has its command reader matched.
+  StatusReaders readers(*participant);
+  mf::status::SystemStatus status;
+  if (!collect(readers, status, timeout_of(o))) return no_answer(domain, o);
   const auto until = std::chrono::steady_clock::now() + timeout_of(o);
-  // Reliable, volatile: wait until the services' command readers are matched before asking.
-  commands.wait_for_readers(1, timeout_of(o));
-  std::this_thread::sleep_for(200ms);
+  commands.wait_for_readers(static_cast<int>(std::max<size_t>(1, status.services.size())), timeout_of(o));
+  std::this_thread::sleep_for(100ms);
   mf::msg::Command cmd;
   cmd.request_id(static_cast<uint64_t>(mf::dds::wall_ns()));
   cmd.sender(participant->name());

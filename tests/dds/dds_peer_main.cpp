@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
   mf::dds::ParticipantOptions options;
   options.domain_id = static_cast<uint32_t>(std::atoi(argv[2]));
   options.name = "peer/" + mode;
+  if (const char* profile = std::getenv("MAGFLOOR_TEST_DDS_PROFILE"); profile && *profile) options.profile = profile;
   mf::dds::Participant participant(options);
   if (mode == "echo") return run_echo(participant);
   if (mode == "publish-targets") return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);

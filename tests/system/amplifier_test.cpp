@@ -26,22 +26,29 @@ int ctl(std::vector<std::string> args) {
   std::vector<std::string> argv{bin_path("magfloorctl"), "--installation", "magfloor-camera"};
   argv.insert(argv.end(), args.begin(), args.end());
   argv.insert(argv.end(), {"--domain", std::to_string(test_domain_id()), "--timeout", "10"});
+  setenv("MAGFLOOR_DDS_PROFILE", "magfloor_localhost_udp", 1);
   Process p(argv);
   const int status = p.wait(30s);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << p.output();
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// UDP on loopback, no shared memory: the writer is SIGKILLed, and a shared-memory port it leaves locked stalls
+// other writers into it for about a second (Fast DDS's zombie-port recovery), which would measure DDS, not us.
+constexpr const char* kProfile = "magfloor_localhost_udp";
+
 TEST(Amplifiers, EightSectionsEachFollowTheirOwnTargetsAndFailSafeWhenTheWriterDies) {
+  setenv("MAGFLOOR_TEST_DDS_PROFILE", kProfile, 1);  // for the target writer (mf-dds-peer)
   const std::string domain = std::to_string(test_domain_id());
   std::vector<std::unique_ptr<Process>> amps;
   for (int s = 0; s < kSections; ++s)
     amps.push_back(std::make_unique<Process>(std::vector<std::string>{
         bin_path("magfloor-amplifier"), "--installation", "magfloor-camera", "--section", std::to_string(s), "--instance",
-        "amplifier/" + std::to_string(s), "--domain", domain, "--log-level", "warn"}));
+        "amplifier/" + std::to_string(s), "--domain", domain, "--log-level", "warn", "--dds-profile", kProfile}));
   mf::dds::ParticipantOptions o;
   o.domain_id = test_domain_id();
   o.name = "test/amplifiers";
+  o.profile = kProfile;
   mf::dds::Participant participant(o);
   mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback(participant, mf::dds::kCoilFeedbackTopic, nullptr, nullptr,
                                                             [](auto& q) { q.history().depth = 64; });

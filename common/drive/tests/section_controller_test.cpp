@@ -30,6 +30,7 @@ class Section : public ::testing::Test {
     SectionInputs in = extra;
     in.now_ns = now_ns;
     in.new_targets = send;
+    in.target_cycle = send && !repeat ? ++target_cycle : target_cycle;
     in.target_a = targets.data();
     in.target_enable = enable;
     const auto& out = ctrl.update(in, fb.data());
@@ -47,6 +48,8 @@ class Section : public ::testing::Test {
   std::vector<DriveFeedback> fb;
   std::vector<float> targets;
   bool enable = true;
+  bool repeat = false;  // the writer repeats its last cycle
+  uint64_t target_cycle = 0;
   int64_t now_ns = 1'000'000'000;
   double bus = 80;
 };
@@ -112,6 +115,18 @@ TEST_F(Section, MissedTargetsRampEveryCoilToZeroWithinTwoMilliseconds) {
   const auto& resumed = cycle(true);
   EXPECT_TRUE(resumed.events.resumed);
   EXPECT_EQ(resumed.state, SectionState::kActive);
+}
+
+TEST_F(Section, ARepeatedCycleIsNotFresh) {
+  SectionInputs on;
+  on.request_drives_on = true;
+  cycle(false, on);
+  targets.assign(8, 1.0f);
+  run(20, true);
+  repeat = true;  // samples keep arriving, all of the same cycle
+  bool failsafe = false;
+  for (int i = 0; i < 20 && !failsafe; ++i) failsafe = cycle(true).state == SectionState::kFailsafe;
+  EXPECT_TRUE(failsafe);
 }
 
 TEST_F(Section, LostControllerLivelinessIsAFailsafeAtOnce) {
