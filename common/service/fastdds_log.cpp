@@ -10,9 +10,10 @@ namespace {
 
 // Messages Fast DDS 2.9 logs in ordinary operation, not worth an operator's attention: the shared-memory
 // buffer notice on normal traffic (upstream issue 6206), a reader unmatching a deleted writer at shutdown, and
-// the SQL content filter's cleanup complaint when type objects are registered.
+// the SQL content filter's cleanup complaint when type objects are registered, and data that reaches a
+// participant while its reader is still being created.
 constexpr const char* kBenign[] = {"segment_size may be insufficient", "Automatically unmatching on ~WriterProxy",
-                                   "Error deleting DynamicData"};
+                                   "Error deleting DynamicData", "Data received when NO readers are listening"};
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
  public:
@@ -29,11 +30,11 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
 
 }  // namespace
 
-void route_fastdds_log_to_spdlog() {
+void route_fastdds_log_to_spdlog(bool warnings) {
   using eprosima::fastdds::dds::Log;
   Log::ClearConsumers();
   Log::RegisterConsumer(std::make_unique<SpdlogConsumer>());
-  Log::SetVerbosity(Log::Kind::Warning);
+  Log::SetVerbosity(warnings ? Log::Kind::Warning : Log::Kind::Error);
 }
 
 }  // namespace mf::service

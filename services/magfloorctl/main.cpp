@@ -406,7 +406,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "magfloorctl: %s\n", e.what());
     return 2;
   }
-  mf::service::route_fastdds_log_to_spdlog();
+  mf::service::route_fastdds_log_to_spdlog(false);
   try {
     if (*status) return cmd_status(o, domain);
     if (*services) return cmd_services(o, domain);
