@@ -28,9 +28,7 @@ void WriterHealthListener::on_publication_matched(fdds::DataWriter*, const fdds:
 
 void WriterHealthListener::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& status) {
   health_.deadline_missed.store(static_cast<uint64_t>(status.total_count));
-  const int64_t now = wall_ns();
-  if (now - last_deadline_report_ns_ < kRepeatReportIntervalNs) return;
-  last_deadline_report_ns_ = now;
+  if (!deadline_reports_.allow(wall_ns())) return;
   post(events_, EventSeverity::kWarning, EventKind::kDeadlineMissed, topic_, static_cast<uint64_t>(status.total_count),
        fmt::format("writer missed its offered deadline on {} ({} times)", topic_, status.total_count));
 }
@@ -55,9 +53,7 @@ void ReaderHealthListener::on_subscription_matched(fdds::DataReader*, const fdds
 void ReaderHealthListener::on_requested_deadline_missed(fdds::DataReader*,
                                                         const fdds::RequestedDeadlineMissedStatus& status) {
   health_.deadline_missed.store(static_cast<uint64_t>(status.total_count));
-  const int64_t now = wall_ns();
-  if (now - last_deadline_report_ns_ < kRepeatReportIntervalNs) return;
-  last_deadline_report_ns_ = now;
+  if (!deadline_reports_.allow(wall_ns())) return;
   post(events_, EventSeverity::kWarning, EventKind::kDeadlineMissed, topic_, static_cast<uint64_t>(status.total_count),
        fmt::format("no sample on {} within its deadline ({} misses)", topic_, status.total_count));
 }
@@ -75,9 +71,7 @@ void ReaderHealthListener::on_liveliness_changed(fdds::DataReader*, const fdds::
 
 void ReaderHealthListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& status) {
   health_.samples_lost.store(static_cast<uint64_t>(status.total_count));
-  const int64_t now = wall_ns();
-  if (!report_lost_ || now - last_lost_report_ns_ < kRepeatReportIntervalNs) return;
-  last_lost_report_ns_ = now;
+  if (!report_lost_ || !lost_reports_.allow(wall_ns())) return;
   post(events_, EventSeverity::kWarning, EventKind::kSampleLost, topic_, static_cast<uint64_t>(status.total_count),
        fmt::format("samples lost on {} ({} in total)", topic_, status.total_count));
 }

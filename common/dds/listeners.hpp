@@ -15,6 +15,19 @@ namespace mf::dds {
 // a second carries the running count (the counters themselves are always exact). Lost samples likewise.
 inline constexpr int64_t kRepeatReportIntervalNs = 1'000'000'000;
 
+class RepeatLimiter {
+ public:
+  // True for the first call and then at most once per kRepeatReportIntervalNs.
+  bool allow(int64_t now_ns) {
+    if (now_ns - last_ns_ < kRepeatReportIntervalNs) return false;
+    last_ns_ = now_ns;
+    return true;
+  }
+
+ private:
+  int64_t last_ns_ = 0;
+};
+
 class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
  public:
   WriterHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}
@@ -34,7 +47,7 @@ class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
   std::string topic_;
   EventSink* events_;
   EntityHealth health_;
-  int64_t last_deadline_report_ns_ = 0;
+  RepeatLimiter deadline_reports_;
 };
 
 class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
@@ -62,8 +75,8 @@ class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
   EventSink* events_;
   EntityHealth health_;
   bool report_lost_;
-  int64_t last_lost_report_ns_ = 0;
-  int64_t last_deadline_report_ns_ = 0;
+  RepeatLimiter lost_reports_;
+  RepeatLimiter deadline_reports_;
 };
 
 }  // namespace mf::dds

@@ -31,6 +31,17 @@ enum FaultCode : uint16_t {
 // One fieldbus cycle of the state machine: `fault` is a fault condition present now.
 DriveState next_state(DriveState state, uint16_t control_word, uint16_t previous_control_word, bool fault);
 
+// The control word that moves a drive one step towards operation enabled (shutdown, switch on, enable
+// operation); a faulted drive is held (disable voltage) until the caller decides on a fault reset.
+inline uint16_t enable_control_word(DriveState s) {
+  switch (s) {
+    case DriveState::kSwitchOnDisabled: return kControlShutdown;
+    case DriveState::kReadyToSwitchOn: return kControlSwitchOn;
+    case DriveState::kFault: return kControlDisableVoltage;
+    default: return kControlEnableOperation;
+  }
+}
+
 // The CiA 402 status word of a state (bits: 0 ready to switch on, 1 switched on, 2 operation enabled, 3 fault,
 // 4 voltage enabled, 6 switch on disabled).
 uint16_t status_word(DriveState state);

@@ -36,10 +36,7 @@ void SectionController::sequence_drives(const DriveFeedback* fb) {
       c.control_word = kControlDisableVoltage;
       continue;
     }
-    c.control_word = s == DriveState::kSwitchOnDisabled ? kControlShutdown
-                     : s == DriveState::kReadyToSwitchOn ? kControlSwitchOn
-                     : s == DriveState::kFault           ? kControlDisableVoltage  // latched: wait for a reset
-                                                         : kControlEnableOperation;
+    c.control_word = enable_control_word(s);  // a faulted drive waits for a reset
   }
   if (fault_reset_cycles_ > 0) --fault_reset_cycles_;
 }

@@ -46,10 +46,7 @@ bool SelfTest::step(const DriveFeedback* fb, DriveCommand* cmd) {
     }
     if (s.phase == Phase::kEnabling) {
       const DriveState st = fb[d].state;
-      c.control_word = st == DriveState::kSwitchOnDisabled ? kControlShutdown
-                       : st == DriveState::kReadyToSwitchOn ? kControlSwitchOn
-                       : st == DriveState::kFault           ? kControlFaultReset
-                                                            : kControlEnableOperation;
+      c.control_word = st == DriveState::kFault ? kControlFaultReset : enable_control_word(st);
       if (st == DriveState::kOperationEnabled) {
         s.phase = Phase::kRampUp;
         s.tick = 0;

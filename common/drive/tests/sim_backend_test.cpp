@@ -18,9 +18,7 @@ int enable_all(SimSectionBackend& b, std::vector<DriveCommand>& cmd, std::vector
     for (int i = 0; i < b.drive_count(); ++i) {
       const DriveState s = fb[i].state;
       all &= s == DriveState::kOperationEnabled;
-      cmd[i].control_word = s == DriveState::kSwitchOnDisabled ? kControlShutdown
-                            : s == DriveState::kReadyToSwitchOn ? kControlSwitchOn
-                                                                : kControlEnableOperation;
+      cmd[i].control_word = enable_control_word(s);
     }
     if (all) return k;
     b.cycle(cmd.data(), fb.data());
