@@ -1,0 +1,94 @@
+// The real-time paths allocate nothing once running: the amplifier's fieldbus cycle (section controller and
+// simulated drives), and the planner's 1 kHz update through a ramp, a shape, and a played trajectory.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "common/drive/section_controller.hpp"
+#include "common/drive/sim_backend.hpp"
+#include "common/drive/supply.hpp"
+#include "common/planner/planner.hpp"
+#include "tests/support/allocation_counter.hpp"
+
+namespace mf::testing {
+namespace {
+
+TEST(NoAllocation, AmplifierFieldbusCycle) {
+  mf::drive::SimBackendParams bp;
+  bp.drives = 48;
+  mf::drive::SimSectionBackend backend(bp);
+  mf::drive::SectionController section;
+  mf::drive::SectionConfig c;
+  c.coil_count = 96;
+  section.configure(c);
+  mf::drive::SupplyModel supply;
+  std::vector<mf::drive::DriveFeedback> fb(48);
+  std::vector<float> targets(96, 1.5f);
+  int64_t now = 1'000'000'000;
+  auto cycle = [&](uint64_t k, bool send, bool on) {
+    mf::drive::SectionInputs in;
+    in.now_ns = now += 500'000;
+    in.new_targets = send;
+    in.target_a = targets.data();
+    in.target_enable = true;
+    in.target_cycle = k;
+    in.request_drives_on = on;
+    const auto& out = section.update(in, fb.data());
+    backend.cycle(out.commands.data(), fb.data());
+    backend.set_bus_voltage(supply.update(mf::drive::section_supply_current_a(fb.data(), 48, 80, 1496), 0.0005));
+  };
+  cycle(0, false, true);
+  for (uint64_t k = 1; k < 50; ++k) cycle(k, true, false);  // running: active
+  size_t allocations = 0;
+  {
+    CountAllocations counter;
+    for (uint64_t k = 50; k < 2050; ++k) cycle(k, k < 1500, false);  // 1 s of targets, then the fail-safe
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+}
+
+TEST(NoAllocation, PlannerUpdateThroughARampAShapeAndATrajectory) {
+  mf::planner::Planner p;
+  mf::planner::PlannerConfig c;
+  c.inline_ilc = false;
+  p.configure(c);
+  mf::planner::Vector6 start;
+  start << -0.05, 0, 0.006, 0, 0, 0;
+  p.reset(start);
+  mf::planner::PlannerInputs in;
+  in.pose_valid = true;
+  in.measured = start;
+  // Buffers made before the real-time part, as the service makes them on its command thread.
+  mf::planner::ShapeRequest circle;
+  circle.radius_x_m = circle.radius_y_m = 0.05;
+  mf::planner::Trajectory record;
+  record.position.reserve(mf::planner::Planner::record_steps(circle, c.step_s));
+  record.feedforward.reserve(record.position.capacity());
+  mf::planner::Trajectory traj;
+  traj.position.assign(500, start);
+  traj.feedforward.assign(500, mf::planner::Vector6::Zero());
+  std::vector<mf::planner::Vector6> measured(500);
+  mf::planner::Vector6 goal = start;
+  goal[0] = 0.05;
+  // Only the 1 kHz update() is counted: accepting a command (rare, an event) formats its verdict's text.
+  size_t allocations = 0;
+  auto run = [&](int cap, auto until) {
+    CountAllocations counter;
+    for (int i = 0; i < cap && !until(); ++i) p.update(in);
+    allocations += counter.count();
+  };
+  ASSERT_TRUE(p.goal(goal, {true, false, false, false, false, false}).accepted);
+  run(3000, [] { return false; });
+  p.reset(start);
+  ASSERT_TRUE(p.shape(circle, &record).accepted);
+  run(6000, [&] { return p.mode() != mf::planner::Mode::kShape; });
+  ASSERT_TRUE(p.take_recording().has_value());  // the recording filled the reserved buffer
+  ASSERT_TRUE(p.play(traj, measured, 1).accepted);
+  run(3000, [&] { return p.learning_update_pending(); });
+  EXPECT_TRUE(p.learning_update_pending());
+  EXPECT_EQ(allocations, 0u);
+}
+
+}  // namespace
+}  // namespace mf::testing
