@@ -35,13 +35,17 @@ void Planner::configure(const PlannerConfig& c) {
 
 void Planner::reset(const Vector6& pose) {
   out_.position = pose;
-  out_.velocity.setZero();
   out_.feedforward.setZero();
-  out_.mode = Mode::kIdle;
   out_.log_run = false;
-  xy_.reset(pose.head<2>());
-  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(pose[2 + i]));
+  idle_here();
   ramping_ = false;
+}
+
+void Planner::idle_here() {
+  xy_.reset(out_.position.head<2>());
+  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(out_.position[2 + i]));
+  out_.velocity.setZero();
+  out_.mode = Mode::kIdle;
 }
 
 Verdict Planner::check_pose(const Vector6& p) const {
@@ -281,9 +285,7 @@ void Planner::finish_playback() {
     after_learning_update();
     return;
   }
-  xy_.reset(out_.position.head<2>());
-  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(out_.position[2 + i]));
-  out_.mode = Mode::kIdle;
+  idle_here();
 }
 
 void Planner::after_learning_update() {
@@ -297,9 +299,7 @@ void Planner::after_learning_update() {
   }
   learned_ = std::move(playing_);
   iteration_ = iterations_total_ = 0;
-  xy_.reset(out_.position.head<2>());
-  for (int i = 0; i < 4; ++i) single_[i].reset(scalar(out_.position[2 + i]));
-  out_.mode = Mode::kIdle;
+  idle_here();
 }
 
 void Planner::take_learning_run(Trajectory& trajectory, std::vector<Vector6>& measured) {
@@ -384,10 +384,8 @@ const PlannerOutput& Planner::update(const PlannerInputs& in) {
         if (recording_) recorded_ = std::move(record_);
         recording_ = false;
         out_.log_run = false;
-        out_.velocity.setZero();
         xy_.set_limits(config_.xy_speed_m_per_s, config_.xy_acceleration_m_per_s2, config_.step_s);
-        xy_.reset(out_.position.head<2>());
-        out_.mode = Mode::kIdle;
+        idle_here();
       }
       break;
     }

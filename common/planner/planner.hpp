@@ -127,6 +127,7 @@ class Planner {
   void begin_ramps_to(const Vector6& target, const std::array<bool, 6>& mask);
   void step_ramps();
   void finish_playback();
+  void idle_here();  // every ramp at rest on the current reference
   void after_learning_update();
 
   PlannerConfig config_;
