@@ -18,6 +18,7 @@
 #include "common/dds/writer.hpp"
 #include "common/drive/sim_backend.hpp"
 #include "common/drive/supply.hpp"
+#include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/triple_buffer.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/amplifier.hpp"
@@ -202,8 +203,7 @@ class AmplifierService {
     double own_current = 0, bus = setup_.supply.voltage_v;
     uint64_t cycle = 0, deadline_seen = 0;
     int published_state = -1;
-    timespec next{};
-    clock_gettime(CLOCK_MONOTONIC, &next);
+    mf::realtime::PeriodicTimer timer(period_ns);
     while (!rt_.stop_requested()) {
       md::SectionInputs in;
       in.now_ns = mf::dds::monotonic_ns();
@@ -242,12 +242,7 @@ class AmplifierService {
         published_state = static_cast<int>(out.state);
       }
       collect_events(out.events, out.state);
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1'000'000'000) {
-        next.tv_nsec -= 1'000'000'000;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timer.wait_next();
     }
   }
 

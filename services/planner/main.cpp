@@ -21,6 +21,7 @@
 #include "common/config/parameters.hpp"
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
+#include "common/realtime/periodic_timer.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/planner.hpp"
 #include "posePubSubTypes.h"
@@ -203,8 +204,7 @@ class PlannerService {
 
   void realtime_loop() {
     const int64_t period_ns = static_cast<int64_t>(core_.config().step_s * 1e9);
-    timespec next{};
-    clock_gettime(CLOCK_MONOTONIC, &next);
+    mf::realtime::PeriodicTimer timer(period_ns);
     mf::msg::Reference msg;
     msg.mover_id(mover_id_);
     mf::msg::MoverPose pose;
@@ -239,15 +239,7 @@ class PlannerService {
         publish_state_ = true;
         io_cv_.notify_one();
       }
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1'000'000'000) {
-        next.tv_nsec -= 1'000'000'000;
-        ++next.tv_sec;
-      }
-      timespec now_ts{};
-      clock_gettime(CLOCK_MONOTONIC, &now_ts);
-      if (now_ts.tv_sec > next.tv_sec || (now_ts.tv_sec == next.tv_sec && now_ts.tv_nsec > next.tv_nsec)) ++overruns_;
-      else clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timer.wait_next();
     }
   }
 
@@ -344,7 +336,6 @@ class PlannerService {
   Exchange exchange_;
   std::string output_file_;
   std::atomic<bool> publish_state_{true};
-  std::atomic<uint64_t> overruns_{0};
 };
 
 }  // namespace
