@@ -1,3 +1,3 @@
 magfloor_gtest(no_allocation_test SOURCES no_allocation_test.cpp ../support/allocation_counter.cpp
-  DEPS magfloor_drive magfloor_planner)
+  DEPS magfloor_drive magfloor_planner magfloor_control magfloor_config)
 target_include_directories(no_allocation_test PRIVATE ${MAGFLOOR_SOURCE_ROOT})

@@ -1,9 +1,11 @@
 // The real-time paths allocate nothing once running: the amplifier's fieldbus cycle (section controller and
-// simulated drives), and the planner's 1 kHz update through a ramp, a shape, and a played trajectory.
+// simulated drives), the controller's 1 kHz cycle (with the state estimator, saturating, across sections), and the planner's 1 kHz update through a ramp, a shape, and a played trajectory.
 #include <gtest/gtest.h>
 
 #include <vector>
 
+#include "common/config/loader.hpp"
+#include "common/control/from_config.hpp"
 #include "common/drive/section_controller.hpp"
 #include "common/drive/sim_backend.hpp"
 #include "common/drive/supply.hpp"
@@ -87,6 +89,45 @@ TEST(NoAllocation, PlannerUpdateThroughARampAShapeAndATrajectory) {
   ASSERT_TRUE(p.play(traj, measured, 1).accepted);
   run(3000, [&] { return p.learning_update_pending(); });
   EXPECT_TRUE(p.learning_update_pending());
+  EXPECT_EQ(allocations, 0u);
+}
+
+
+TEST(NoAllocation, ControllerCycleOnTheMagFloor) {
+  const auto inst = mf::config::load_installation_file(std::string(MAGFLOOR_SOURCE_ROOT) +
+                                                       "/deploy/config/magfloor-camera.textproto");
+  const auto model = mf::magnetics::HarmonicModel::load(mf::magnetics::default_harmonic_model_path());
+  const auto map = mf::stator::CoilMap::from_config(inst.stator());
+  auto settings = mf::control::controller_settings(inst);
+  settings.estimator_enabled = true;
+  mf::control::Controller c;
+  c.configure(settings, &model, &map);
+  mf::control::ControllerInputs in;
+  in.pose_valid = in.reference_valid = true;
+  in.pose << -0.4, 0.1, 0.0045, 0, 0, 0;
+  in.reference = in.pose;
+  in.reference[2] = 0.006;
+  c.update(in);
+  c.enable_drives();
+  ASSERT_EQ(c.enable_control(), "");
+  size_t allocations = 0;
+  int saturated = 0;
+  {
+    CountAllocations counter;
+    for (int k = 0; k < 2000; ++k) {
+      ++in.frame;
+      // Across a section boundary at 0.5 m/s, with a hard z push every 100 cycles to saturate coils.
+      in.pose[0] = in.reference[0] = -0.4 + 0.0005 * k;
+      in.reference_velocity[0] = 0.5;
+      in.feedforward[2] = k % 100 == 0 ? 300 : 0;
+      const auto& out = c.update(in);
+      saturated = std::max(saturated, out.allocation.saturated);
+      if (out.state != mf::control::ControllerState::kActive) break;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(c.output().state, mf::control::ControllerState::kActive) << mf::control::shutoff_name(c.output().shutoff);
+  EXPECT_GT(saturated, 0);
   EXPECT_EQ(allocations, 0u);
 }
 

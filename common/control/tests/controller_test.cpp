@@ -1,0 +1,195 @@
+#include "common/control/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "common/control/from_config.hpp"
+#include "common/control/tests/test_support.hpp"
+
+namespace mf::control {
+namespace {
+
+class ControllerTest : public ::testing::Test {
+ protected:
+  void SetUp() override { load("prototype64-camera"); }
+  void load(const std::string& name) {
+    inst_ = testing::installation(name);
+    map_ = mf::stator::CoilMap::from_config(inst_.stator());
+    settings_ = controller_settings(inst_);
+    c_.configure(settings_, &testing::harmonic_model(), &map_);
+    in_.pose_valid = true;
+    in_.pose << 0, 0, 0.0043, 0, 0, 0;  // resting on the cover sheet
+    in_.reference_valid = true;
+    in_.reference << 0, 0, 0.006, 0, 0, 0;
+  }
+  const ControllerOutputs& step() {
+    ++in_.frame;
+    return c_.update(in_);
+  }
+  void levitate() {
+    step();
+    ASSERT_EQ(c_.enable_drives(), "");
+    ASSERT_EQ(c_.enable_control(), "");
+    ASSERT_EQ(step().state, ControllerState::kActive);
+  }
+  mf::config::Installation inst_;
+  mf::stator::CoilMap map_;
+  ControllerSettings settings_;
+  Controller c_;
+  ControllerInputs in_;
+};
+
+TEST_F(ControllerTest, SettingsAreTheInstallationsTable41Gains) {
+  EXPECT_EQ(settings_.gains.kp[kZ], 11000);
+  EXPECT_EQ(settings_.gains.ki[kX], 4800);
+  EXPECT_EQ(settings_.gains.kd[kGamma], 6.5);
+  EXPECT_EQ(settings_.derivative.filter_time_constant_s, 0.002);
+  load("magfloor-camera");
+  EXPECT_EQ(settings_.gains.ki[kX], 35000);
+  EXPECT_EQ(settings_.derivative.filter_time_constant_s, 0.004);
+}
+
+TEST_F(ControllerTest, IdleMakesNoTargetsAndRefusesToLevitateWithoutDrives) {
+  const auto& o = step();
+  EXPECT_EQ(o.state, ControllerState::kIdle);
+  for (int k = 0; k < o.section_count; ++k) EXPECT_FALSE(o.sections[k].publish);
+  EXPECT_NE(c_.enable_control(), "");
+}
+
+TEST_F(ControllerTest, LevitationWrenchLiftsTheMoverAndIsMade) {
+  levitate();
+  const auto& o = step();
+  // z: kp * 1.7 mm + bias (the integrator has barely begun).
+  EXPECT_NEAR(o.effort_p[kZ], 11000 * 0.0017, 1e-6);
+  EXPECT_NEAR(o.effort_ff[kZ], 62, 1e-12);
+  EXPECT_GT(o.wrench_in_mover[kZ], 62 + 18);
+  EXPECT_EQ(o.active.count, 36);
+  EXPECT_NE(o.allocation.status, AllocationStatus::kSingular);
+  EXPECT_LT((o.allocation.achieved - o.wrench_in_mover).norm(), 1e-6 * o.wrench_in_mover.norm());
+  EXPECT_GT(o.coil_power_w, 0);
+  ASSERT_EQ(o.section_count, 1);
+  EXPECT_TRUE(o.sections[0].publish);
+  EXPECT_TRUE(o.sections[0].enable);
+}
+
+TEST_F(ControllerTest, KiToggleHoldsTheIntegratorsOfAllAxesButZ) {
+  levitate();
+  in_.pose[kX] = -0.001;  // 1 mm x error
+  for (int i = 0; i < 10; ++i) step();
+  EXPECT_EQ(c_.output().effort_i[kX], 0.0);   // off while resting (§3.2)
+  EXPECT_GT(c_.output().effort_i[kZ], 0.0);   // z integrates
+  c_.set_ki_enabled(true);
+  step();
+  EXPECT_NEAR(c_.output().effort_i[kX], 4800 * 0.001 * 0.001, 1e-9);
+}
+
+TEST_F(ControllerTest, FeedForwardIsAddedBeforeAllocation) {
+  levitate();
+  in_.feedforward[kX] = 5;
+  const auto& o = step();
+  EXPECT_NEAR(o.effort_ff[kX], 5, 1e-12);
+  EXPECT_NEAR(o.wrench_in_global[kX], o.effort_p[kX] + o.effort_i[kX] + o.effort_d[kX] + 5, 1e-9);
+}
+
+TEST_F(ControllerTest, CoilHeightRaisesTheReferenceOnTheMagFloor) {
+  load("magfloor-camera");
+  in_.reference << 0.3, 0.2, 0.006, 0, 0, 0;
+  const auto& o = step();
+  EXPECT_NEAR(o.reference_used[kZ], 0.006 + map_.height_at(0.3, 0.2), 1e-12);
+}
+
+TEST_F(ControllerTest, ShutoffLatchesAtZeroUntilReset) {
+  levitate();
+  in_.pose[kX] = 0.03;  // 30 mm off
+  const auto& o = step();
+  EXPECT_EQ(o.state, ControllerState::kShutOff);
+  EXPECT_EQ(o.shutoff, Shutoff::kXyError);
+  EXPECT_TRUE(o.shutoff_now);
+  EXPECT_EQ(o.max_abs_current_a, 0);
+  EXPECT_TRUE(o.sections[0].publish);   // released: 0 A, enable low
+  EXPECT_FALSE(o.sections[0].enable);
+  in_.pose[kX] = 0;
+  EXPECT_EQ(step().state, ControllerState::kShutOff);  // latched though the error is gone
+  EXPECT_FALSE(step().shutoff_now);
+  EXPECT_NE(c_.enable_control(), "");
+  for (int i = 0; i < 5; ++i) step();
+  EXPECT_FALSE(c_.output().sections[0].publish);  // released a few times, then silent
+  EXPECT_EQ(c_.reset(), "");
+  EXPECT_EQ(c_.enable_control(), "");
+  EXPECT_EQ(step().state, ControllerState::kActive);
+}
+
+TEST_F(ControllerTest, StalePoseNaNPoseAndSectionFaultShutOff) {
+  levitate();
+  for (int i = 0; i < 5; ++i) {
+    c_.update(in_);  // the same frame again and again
+  }
+  EXPECT_EQ(c_.output().shutoff, Shutoff::kPoseStale);
+
+  c_.reset();
+  c_.enable_control();
+  in_.pose[kZ] = std::nan("");
+  EXPECT_EQ(step().shutoff, Shutoff::kPoseInvalid);
+
+  c_.reset();
+  in_.pose[kZ] = 0.0043;
+  c_.enable_control();
+  step();
+  c_.set_section_report(0, SectionReport::kFailsafe);
+  const auto& o = step();
+  EXPECT_EQ(o.shutoff, Shutoff::kSectionFault);
+  EXPECT_EQ(o.shutoff_section, 0);
+}
+
+TEST_F(ControllerTest, TooHighIsCoilsOutOfRange) {
+  levitate();
+  in_.pose[kZ] = 0.0095;
+  EXPECT_EQ(step().shutoff, Shutoff::kCoilsOutOfRange);
+}
+
+TEST_F(ControllerTest, ReferenceOffTheStatorOrNaNIsRefusedAndTheLastHeld) {
+  levitate();
+  in_.reference[kX] = 0.5;  // travel limit 120 mm
+  auto o = step();
+  EXPECT_TRUE(o.reference_refused);
+  EXPECT_EQ(o.reference_used[kX], 0);
+  in_.reference[kX] = std::nan("");
+  o = step();
+  EXPECT_TRUE(o.reference_refused);
+  EXPECT_EQ(o.state, ControllerState::kActive);
+}
+
+TEST_F(ControllerTest, GainChangesAreValidated) {
+  EXPECT_EQ(c_.set_gain("kp", kX, 12000), "");
+  EXPECT_NE(c_.set_gain("kp", kX, 1e6), "");          // past 4x the installation's
+  EXPECT_NE(c_.set_gain("kd", kZ, std::nan("")), "");
+  EXPECT_NE(c_.set_gain("kq", kZ, 1), "");
+  EXPECT_NE(c_.set_gain("ki", 7, 1), "");
+  levitate();
+  in_.pose[kX] = -0.001;
+  EXPECT_NEAR(step().effort_p[kX], 12.0, 1e-9);
+}
+
+TEST_F(ControllerTest, MoverLeavingASectionReleasesIt) {
+  load("magfloor-camera");
+  in_.pose << -0.5, 0.0, 0.0038, 0, 0, 0;
+  in_.reference << -0.5, 0.0, 0.006, 0, 0, 0;
+  levitate();
+  auto published = [&] {
+    std::set<std::pair<int, bool>> s;
+    for (int k = 0; k < c_.output().section_count; ++k)
+      if (c_.output().sections[k].publish) s.insert({c_.output().sections[k].section_id, c_.output().sections[k].enable});
+    return s;
+  };
+  const auto before = published();
+  ASSERT_FALSE(before.empty());
+  for (const auto& [id, enable] : before) EXPECT_TRUE(enable);
+  c_.disable_control();
+  step();
+  for (const auto& [id, enable] : published()) EXPECT_FALSE(enable) << id;
+  EXPECT_EQ(published().size(), before.size());
+}
+
+}  // namespace
+}  // namespace mf::control
