@@ -4,3 +4,5 @@ target_compile_definitions(magnetics_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFL
 magfloor_benchmark(realtime_bench SOURCES realtime_bench.cpp DEPS magfloor_drive magfloor_planner)
 magfloor_benchmark(controller_bench SOURCES controller_bench.cpp DEPS magfloor_control magfloor_config)
 target_compile_definitions(controller_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
+magfloor_benchmark(plant_bench SOURCES plant_bench.cpp DEPS magfloor_plant magfloor_config)
+target_compile_definitions(plant_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")

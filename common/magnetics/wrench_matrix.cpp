@@ -14,15 +14,19 @@ void harmonic_wrench_matrix(const HarmonicModel& model, const MoverPoseInGlobal&
   }
 }
 
+Wrench table_coil_wrench(const WrenchTable& table, const Eigen::Matrix3d& r, const Eigen::Vector3d& origin, double gamma,
+                         const Eigen::Vector3d& coil_in_global) {
+  const Eigen::Vector3d c = mf::geometry::global_to_mover(r, origin, coil_in_global);
+  // A coil aligned with the global axes is turned by -gamma in the mover frame (tilt neglected).
+  return table.lookup({c.x(), c.y(), c.z(), -gamma});
+}
+
 void table_wrench_matrix(const WrenchTable& table, const MoverPoseInGlobal& pose, const CoilSet& coils,
                          WrenchMatrix& gamma) {
   const Eigen::Matrix3d r = mf::geometry::rotation_xyz(pose.alpha_rad, pose.beta_rad, pose.gamma_rad);
   gamma.setZero();
-  for (int i = 0; i < coils.count; ++i) {
-    const Eigen::Vector3d c = mf::geometry::global_to_mover(r, pose.position_m, coils.position_in_global.col(i));
-    // A coil aligned with the global axes is turned by -gamma in the mover frame (tilt neglected).
-    gamma.col(i) = table.lookup({c.x(), c.y(), c.z(), -pose.gamma_rad});
-  }
+  for (int i = 0; i < coils.count; ++i)
+    gamma.col(i) = table_coil_wrench(table, r, pose.position_m, pose.gamma_rad, coils.position_in_global.col(i));
 }
 
 }  // namespace mf::magnetics

@@ -27,6 +27,10 @@ struct CoilSet {
 void harmonic_wrench_matrix(const HarmonicModel& model, const MoverPoseInGlobal& pose, const CoilSet& coils,
                             WrenchMatrix& gamma);
 
+// One coil's wrench per ampere from the ground-truth table, for a mover at `origin` turned by `r` (yaw gamma).
+Wrench table_coil_wrench(const WrenchTable& table, const Eigen::Matrix3d& r, const Eigen::Vector3d& origin, double gamma_rad,
+                         const Eigen::Vector3d& coil_in_global);
+
 // Gamma from the ground-truth table, including each coil's yaw relative to the mover: what the plant uses.
 void table_wrench_matrix(const WrenchTable& table, const MoverPoseInGlobal& pose, const CoilSet& coils,
                          WrenchMatrix& gamma);

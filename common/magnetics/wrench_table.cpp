@@ -170,6 +170,27 @@ Wrench WrenchTable::lookup(const CoilInMover& coil) const {
   const double ta = fyaw - ia;
   const int ib = (ia + 1) % spec_.yaw_count;  // periodic over the quarter turn
 
+  const bool interior = ix >= 1 && iy >= 1 && ix + 2 <= nxy_ - 1 && iy + 2 <= nxy_ - 1;
+  if (interior) {
+    // The usual case, and the plant's 10 kHz one: four samples of a row are 24 contiguous floats, so each row is
+    // one 24-wide multiply-add against the x weights (vectorised), folded into the six components at the end.
+    Eigen::Array<float, 24, 1> wrow;
+    for (int i = 0; i < 4; ++i) wrow.segment<6>(6 * i).setConstant(static_cast<float>(wx[i]));
+    Eigen::Array<float, 24, 1> acc24 = Eigen::Array<float, 24, 1>::Zero();
+    for (int a = 0; a < 2; ++a) {
+      const int iyaw = a ? ib : ia;
+      const double wa = a ? ta : 1 - ta;
+      for (int z = 0; z < 2; ++z) {
+        const double wz = (z ? tz : 1 - tz) * wa;
+        for (int j = 0; j < 4; ++j) {
+          const float w = static_cast<float>(wz * wy[j]);
+          acc24 += (w * wrow) * Eigen::Map<const Eigen::Array<float, 24, 1>>(&data_[offset(ix - 1, iy - 1 + j, iz + z, iyaw)]);
+        }
+      }
+    }
+    const Eigen::Array<float, 6, 1> acc = acc24.segment<6>(0) + acc24.segment<6>(6) + acc24.segment<6>(12) + acc24.segment<6>(18);
+    return acc.matrix().cast<double>();
+  }
   Eigen::Matrix<float, 6, 1> acc = Eigen::Matrix<float, 6, 1>::Zero();
   for (int a = 0; a < 2; ++a) {
     const int iyaw = a ? ib : ia;

@@ -21,6 +21,12 @@ struct Coil {
 class CoilMap {
  public:
   static CoilMap from_config(const mf::config::Stator& stator);
+  // A map of given coils (the plant's true positions, a test's skewed map).
+  static CoilMap from_coils(std::vector<Coil> coils) {
+    CoilMap map;
+    map.coils_ = std::move(coils);
+    return map;
+  }
   const std::vector<Coil>& coils() const { return coils_; }
 
   // eq. 4.11-4.16 at (x, y). Where the point is not surrounded by coils on all four sides (past the outermost
