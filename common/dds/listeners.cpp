@@ -28,7 +28,7 @@ void WriterHealthListener::on_publication_matched(fdds::DataWriter*, const fdds:
 
 void WriterHealthListener::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& status) {
   health_.deadline_missed.store(static_cast<uint64_t>(status.total_count));
-  if (!deadline_reports_.allow(wall_ns())) return;
+  if (!deadline_events_.load() || !deadline_reports_.allow(wall_ns())) return;
   post(events_, EventSeverity::kWarning, EventKind::kDeadlineMissed, topic_, static_cast<uint64_t>(status.total_count),
        fmt::format("writer missed its offered deadline on {} ({} times)", topic_, status.total_count));
 }
@@ -53,7 +53,7 @@ void ReaderHealthListener::on_subscription_matched(fdds::DataReader*, const fdds
 void ReaderHealthListener::on_requested_deadline_missed(fdds::DataReader*,
                                                         const fdds::RequestedDeadlineMissedStatus& status) {
   health_.deadline_missed.store(static_cast<uint64_t>(status.total_count));
-  if (!deadline_reports_.allow(wall_ns())) return;
+  if (!deadline_events_.load() || !deadline_reports_.allow(wall_ns())) return;
   post(events_, EventSeverity::kWarning, EventKind::kDeadlineMissed, topic_, static_cast<uint64_t>(status.total_count),
        fmt::format("no sample on {} within its deadline ({} misses)", topic_, status.total_count));
 }

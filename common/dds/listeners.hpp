@@ -1,6 +1,7 @@
 #pragma once
 // Listeners that turn DDS status callbacks into counters and events. No control work runs here: a listener
 // only counts and posts; the service's own threads read the samples.
+#include <atomic>
 #include <string>
 
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -48,6 +49,12 @@ class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
   EventSink* events_;
   EntityHealth health_;
   RepeatLimiter deadline_reports_;
+
+ public:
+  void set_deadline_events(bool on) { deadline_events_.store(on); }
+
+ private:
+  std::atomic<bool> deadline_events_{true};
 };
 
 class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
@@ -77,6 +84,14 @@ class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
   bool report_lost_;
   RepeatLimiter lost_reports_;
   RepeatLimiter deadline_reports_;
+
+ public:
+  // Deadline misses are always counted; whether they become events is the owner's call (an amplifier whose
+  // section is idle expects no targets).
+  void set_deadline_events(bool on) { deadline_events_.store(on); }
+
+ private:
+  std::atomic<bool> deadline_events_{true};
 };
 
 }  // namespace mf::dds

@@ -93,6 +93,7 @@ class Reader {
   }
 
   HealthSnapshot health() const { return listener_->health().snapshot(); }
+  void set_deadline_events(bool on) { listener_->set_deadline_events(on); }
   int matched() const { return listener_->health().matched.load(); }
   eprosima::fastdds::dds::DataReader* get() const { return reader_; }
 

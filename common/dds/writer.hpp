@@ -46,6 +46,7 @@ class Writer {
   }
 
   HealthSnapshot health() const { return listener_->health().snapshot(); }
+  void set_deadline_events(bool on) { listener_->set_deadline_events(on); }
   int matched() const { return listener_->health().matched.load(); }
 
   // Waits until at least `readers` readers matched; false on timeout.

@@ -52,7 +52,7 @@ const SectionOutputs& SectionController::update(const SectionInputs& in, const D
   // repeats the last cycle is not fresh: a stuck writer (or a transport replaying it) does not hold the deadline.
   const bool fresh = in.new_targets && in.target_a && !(ever_received_ && in.target_cycle == out_.applied_target_cycle);
   if (fresh) {
-    last_target_ns_ = in.now_ns;
+    cycles_since_target_ = 0;
     ever_received_ = true;
     if (!in.target_enable) seen_disable_since_failsafe_ = true;
     enable_ = in.target_enable;
@@ -71,8 +71,12 @@ const SectionOutputs& SectionController::update(const SectionInputs& in, const D
       target_[i] = t;
     }
   }
-  const bool stale = !ever_received_ || in.deadline_missed || !in.controller_alive ||
-                     (in.now_ns - last_target_ns_) > static_cast<int64_t>(config_.target_deadline_s * 1e9);
+  // The deadline counts this loop's own cycles, not wall time: a dead controller stops the targets while the
+  // fieldbus keeps cycling, but a host that froze for a few ms (its timer skips the lost cycles) is no fault of
+  // the controller's. DDS's own deadline miss (a wall-clock timer) is counted and reported, not acted on.
+  if (!fresh && cycles_since_target_ < (1 << 30)) ++cycles_since_target_;
+  const bool stale = !ever_received_ || !in.controller_alive ||
+                     cycles_since_target_ * config_.cycle_s > config_.target_deadline_s + 1e-9;
 
   bool any_fault = false;
   for (int d = 0; d < drives; ++d) {
@@ -108,6 +112,8 @@ const SectionOutputs& SectionController::update(const SectionInputs& in, const D
       if (any_fault) {
         out_.state = SectionState::kFault;
         out_.events.fault = true;
+      } else if (stale && !enable_) {
+        out_.state = SectionState::kIdle;  // released by its controller (0 A, enable low): nothing to fail safe
       } else if (stale) {
         out_.state = SectionState::kFailsafe;
         out_.events.failsafe_liveliness = !in.controller_alive;

@@ -3,7 +3,8 @@
 // enabled and disabled through their state machines on request, the controller's targets checked (clamped above
 // the limit, zeroed and reported when not finite) and sent as ticks, and the fail-safe: when targets stop coming
 // within the deadline, or the controller's liveliness is lost, every coil ramps to 0 A within 2 ms and stays there
-// until fresh targets arrive and the controller has re-enabled (its enable flag seen low, then high). A drive
+// until fresh targets arrive and the controller has re-enabled (its enable flag seen low, then high). A section
+// its controller released (last targets with enable low) simply returns to idle when they stop coming. A drive
 // fault holds the section at 0 A until a fault reset. The self-test (§3.4.1) runs from here too.
 // Allocation-free: fixed arrays, no strings.
 #include <array>
@@ -36,7 +37,7 @@ struct SectionInputs {
   const float* target_a = nullptr;    // its currents, coil_count of them
   bool target_enable = false;         // the controller's enable flag in it
   uint64_t target_cycle = 0;          // the controller's cycle counter: a repeated value is not a new sample
-  bool deadline_missed = false;       // DDS reported a missed deadline since the last cycle
+  bool deadline_missed = false;       // DDS reported a missed deadline since the last cycle (reported, not acted on)
   bool controller_alive = true;       // liveliness of the controller
   bool request_drives_on = false;     // operator: enable / disable the drives (edges)
   bool request_drives_off = false;
@@ -80,7 +81,7 @@ class SectionController {
   SectionOutputs out_;
   std::array<float, kMaxCoils> target_{};  // last accepted targets, A
   std::array<float, kMaxCoils> ramp_from_{};
-  int64_t last_target_ns_ = 0;
+  int cycles_since_target_ = 0;
   bool ever_received_ = false;
   bool enable_ = false;
   bool seen_disable_since_failsafe_ = false;

@@ -33,6 +33,7 @@ void Plant::place_resting(double x, double y, double yaw) {
   Vector6 pose;
   pose << x, y, parts_.surface.cover_top_at(x, y) + s_.bottom_sheet_m - sink, 0, 0, yaw;
   place(pose);
+  truth_.resting = true;
 }
 
 void Plant::set_section_currents(int section_id, const float* current, int count) {
@@ -142,8 +143,9 @@ void Plant::update_truth(bool touching) {
   truth_.pose[5] = yaw_.update(e.z());
   truth_.velocity.head<3>() = body_.point_velocity(st, Eigen::Vector3d::Zero());
   truth_.velocity.tail<3>() = euler_rates(e, st.mover_to_global * st.omega_in_mover_rad_per_s);
-  truth_.resting = touching;
   truth_.clearance_m = contact_.clearance(body_, st, parts_.surface);
+  // On the sheet: touching it, or within 20 um of it (a point settling on the uneven true surface bounces microns).
+  truth_.resting = touching || truth_.clearance_m < 2e-5;
   if (s_.eddy_damping_enabled) {
     const BodyWrench d = damping_wrench(st, drag_);
     truth_.damping_wrench_in_global << d.force_in_global, d.torque_in_global;

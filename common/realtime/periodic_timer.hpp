@@ -1,6 +1,6 @@
 #pragma once
 // A fixed-rate loop's clock: sleeps to absolute CLOCK_MONOTONIC deadlines (no drift), and counts the cycles that
-// overran their period instead of sleeping into the next one.
+// overran their period instead of sleeping into the next one; after a stall of more than a period it re-anchors.
 #include <time.h>
 
 #include <cstdint>
@@ -20,8 +20,12 @@ class PeriodicTimer {
     }
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
-    if (now.tv_sec > next_.tv_sec || (now.tv_sec == next_.tv_sec && now.tv_nsec > next_.tv_nsec)) {
+    const int64_t late_ns = (now.tv_sec - next_.tv_sec) * 1'000'000'000 + (now.tv_nsec - next_.tv_nsec);
+    if (late_ns > 0) {
       ++overruns_;
+      // More than a period behind (the host stalled): the lost cycles are skipped, not run back to back, so that
+      // counters of cycles (a deadline, a stale pose) do not race through them.
+      if (late_ns > period_ns_) next_ = now;
       return false;
     }
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr);

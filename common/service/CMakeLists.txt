@@ -1,2 +1,2 @@
 magfloor_library(magfloor_service SOURCES runtime.cpp fastdds_log.cpp
-  DEPS magfloor_dds magfloor_config CLI11::CLI11 spdlog::spdlog)
+  DEPS magfloor_dds magfloor_config magfloor_realtime CLI11::CLI11 spdlog::spdlog)

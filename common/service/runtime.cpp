@@ -1,5 +1,7 @@
 #include "common/service/runtime.hpp"
 
+#include "common/realtime/scheduling.hpp"
+
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
@@ -97,6 +99,17 @@ void Runtime::on_command(std::function<CommandResult(const mf::msg::Command&)> h
 }
 
 void Runtime::set_state(Lifecycle state, const std::string& detail) {
+  if (state == Lifecycle::kActive && !threads_raised_) {
+    // Everything is made by now, the readers' data-sharing listeners included: lift DDS's threads (and this
+    // service's helpers) above ordinary processes; the real-time loops stay above them.
+    threads_raised_ = true;
+    // The data-sharing listeners (made with the readers) above the participant's discovery and transport threads,
+    // and those above ordinary processes: they hold locks the real-time loops wait for when a writer matches a
+    // new reader, so leaving them to the normal scheduler would be priority inversion on a busy host.
+    const int raised = mf::realtime::raise_threads_except(participant_threads_, 60);
+    const int participant = mf::realtime::raise_threads_except({}, 40);
+    spdlog::debug("{} threads raised to SCHED_FIFO 60, {} to 40", raised, participant);
+  }
   state_ = state;
   auto& m = impl_->state_msg;
   m.state(to_msg(state));
@@ -162,6 +175,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     popt.name = rt->instance_;
     popt.discovery_server = opt.discovery_server.empty() ? net.discovery_server() : opt.discovery_server;
     rt->participant_ = std::make_unique<mf::dds::Participant>(popt);
+    rt->participant_threads_ = mf::realtime::thread_ids();  // with the participant's own: left as they are
     rt->events_ = std::make_unique<mf::dds::EventPublisher>(*rt->participant_, rt->instance_);
     auto& impl = *rt->impl_;
     impl.state_writer = std::make_unique<mf::dds::Writer<mf::msg::ServiceStatePubSubType>>(*rt->participant_,
@@ -175,8 +189,8 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     impl.state_msg.installation(mf::translate::bounded(rt->installation_.name(), 64));
     impl.state_msg.host(mf::translate::bounded(hostname(), 64));
     impl.state_msg.pid(static_cast<int32_t>(getpid()));
-    spdlog::info("{} on DDS domain {} ({}), installation {} from {}", rt->instance_, popt.domain_id, popt.profile,
-                 rt->installation_.name(), rt->config_file_);
+    spdlog::info("{} on DDS domain {} ({}), installation {} from {}",
+                 rt->instance_, popt.domain_id, popt.profile, rt->installation_.name(), rt->config_file_);
   } catch (const std::exception& e) {
     spdlog::error("DDS set-up failed, nothing started: {}", e.what());
     return 1;

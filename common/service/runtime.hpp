@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -76,6 +77,8 @@ class Runtime {
   std::unique_ptr<mf::dds::EventPublisher> events_;
   std::atomic<bool> stop_{false};
   Lifecycle state_ = Lifecycle::kConfigured;
+  bool threads_raised_ = false;
+  std::vector<long> participant_threads_;
 };
 
 }  // namespace mf::service

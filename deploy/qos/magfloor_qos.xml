@@ -85,7 +85,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -96,7 +96,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -108,7 +108,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -119,7 +119,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -131,7 +131,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -142,7 +142,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -153,7 +153,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -163,7 +163,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -175,7 +175,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -186,7 +186,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -197,7 +197,7 @@
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -207,7 +207,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -220,7 +220,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -231,7 +231,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -243,7 +243,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -254,7 +254,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -267,7 +267,7 @@
         <deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>40000000</nanosec></announcement_period></liveliness>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -279,7 +279,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration></liveliness>
-        <data_sharing><kind>OFF</kind></data_sharing>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

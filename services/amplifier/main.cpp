@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <mutex>
+#include <semaphore>
 #include <thread>
 
 #include <fmt/format.h>
@@ -19,6 +20,7 @@
 #include "common/drive/sim_backend.hpp"
 #include "common/drive/supply.hpp"
 #include "common/realtime/periodic_timer.hpp"
+#include "common/realtime/scheduling.hpp"
 #include "common/realtime/triple_buffer.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/amplifier.hpp"
@@ -122,6 +124,7 @@ class AmplifierService {
 
   // DDS in, on its own thread: the newest own-section targets, the controller's liveliness, the partner's draw.
   void receive_loop() {
+    mf::realtime::use_realtime_scheduling(79);  // the targets' way in: as urgent as the fieldbus
     mf::msg::CoilTargets t;
     mf::msg::CoilFeedback partner_msg;
     mf::msg::ControllerStatus status;
@@ -145,8 +148,9 @@ class AmplifierService {
   void publish_loop() {
     mf::msg::CoilFeedback msg;
     while (!rt_.stop_requested()) {
+      // Woken by the fieldbus thread (a semaphore post never blocks it), or every 10 ms to notice a stop.
+      outbox_ready_.try_acquire_for(std::chrono::milliseconds(10));
       if (outbox_.take(msg)) feedback_.write(msg);
-      else std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
   }
 
@@ -196,6 +200,7 @@ class AmplifierService {
   }
 
   void realtime_loop() {
+    spdlog::info("fieldbus thread: {}", mf::realtime::use_realtime_scheduling(80));
     const auto period_ns = static_cast<int64_t>(setup_.section.cycle_s * 1e9);
     const int drives = setup_.section.drive_count();
     std::array<md::DriveFeedback, md::kMaxDrives> fb{};
@@ -226,6 +231,8 @@ class AmplifierService {
         inject_mutex_.unlock();
       }
       const auto& out = section_.update(in, fb.data());
+      // Targets are expected only while the section follows them: an idle or released section misses no deadline.
+      targets_.set_deadline_events(out.state == md::SectionState::kActive);
       const int64_t sent_ns = mf::dds::wall_ns();
       backend_.cycle(out.commands.data(), fb.data());
       // The supply (simulated with the drives): this section's draw plus its partner's.
@@ -239,6 +246,7 @@ class AmplifierService {
         mf::translate::to_coil_feedback(setup_.section, out, fb.data(), cycle, sent_ns, mf::dds::wall_ns(), own_current,
                                         outbox_.write_slot());
         outbox_.publish();
+        outbox_ready_.release();
         published_state = static_cast<int>(out.state);
       }
       collect_events(out.events, out.state);
@@ -318,6 +326,7 @@ class AmplifierService {
   int logged_state_ = 0;
   mf::realtime::TripleBuffer<mf::msg::CoilTargets> inbox_;
   mf::realtime::TripleBuffer<mf::msg::CoilFeedback> outbox_;
+  std::counting_semaphore<1 << 20> outbox_ready_{0};
   std::atomic<bool> controller_alive_{true};
   std::atomic<uint64_t> deadline_missed_total_{0};
   std::atomic<double> partner_current_{0};

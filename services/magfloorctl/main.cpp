@@ -20,6 +20,7 @@
 #include "commandPubSubTypes.h"
 #include "common/config/loader.hpp"
 #include "common/dds/clock.hpp"
+#include "common/dds/command_client.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/service/fastdds_log.hpp"
@@ -213,40 +214,28 @@ int send_command(const Options& o, uint32_t domain, const std::string& service, 
                  mf::msg::CommandKind kind, const mf::planner::Vector6& values, const std::array<bool, 6>& mask,
                  const std::string& text) {
   auto participant = make_participant(domain);
-  mf::dds::Writer<mf::msg::CommandPubSubType> commands(*participant, mf::dds::kCommandTopic);
-  mf::dds::Reader<mf::msg::CommandReplyPubSubType> replies(*participant, mf::dds::kCommandReplyTopic);
-  const auto until = std::chrono::steady_clock::now() + timeout_of(o);
-  if (!commands.wait_for_readers(expected, timeout_of(o))) return no_answer(domain, o);
-  std::this_thread::sleep_for(200ms);  // let every service's command reader match
-  mf::msg::Command cmd;
-  cmd.request_id(static_cast<uint64_t>(mf::dds::wall_ns()));
-  cmd.sender(participant->name());
-  cmd.target_service(service);
-  cmd.mover_id(static_cast<int16_t>(service == "planner" ? o.mover : -1));
-  cmd.section_id(static_cast<int16_t>(section));
-  cmd.kind(kind);
+  mf::dds::CommandClient client(*participant);
+  mf::dds::CommandRequest r;
+  r.target_service = service;
+  r.mover_id = service == "planner" || service == "controller" ? o.mover : -1;
+  r.section_id = section;
+  r.kind = kind;
   for (int a = 0; a < 6; ++a) {
-    cmd.values()[a] = values[a];
-    cmd.axis_mask()[a] = mask[a];
+    r.values[a] = values[a];
+    r.axis_mask[a] = mask[a];
   }
-  cmd.text(text);
-  commands.write(cmd);
-  int answers = 0, refused = 0;
-  while (answers < expected && std::chrono::steady_clock::now() < until) {
-    replies.wait_for_data(50ms);
-    mf::msg::CommandReply r;
-    while (replies.take(r)) {
-      if (r.request_id() != cmd.request_id()) continue;
-      if (!r.accepted() && r.message() == "not this section") continue;
-      ++answers;
-      refused += !r.accepted();
-      std::printf("%s: %s %s\n", r.responder().c_str(), r.accepted() ? "accepted," : "refused:", r.message().c_str());
-    }
+  r.text = text;
+  const auto answers = client.send(r, expected, std::chrono::duration_cast<std::chrono::milliseconds>(timeout_of(o)));
+  if (client.matched_services() < expected && answers.empty()) return no_answer(domain, o);
+  int refused = 0;
+  for (const auto& a : answers) {
+    refused += !a.accepted;
+    std::printf("%s: %s %s\n", a.responder.c_str(), a.accepted ? "accepted," : "refused:", a.message.c_str());
   }
   std::fflush(stdout);
-  if (answers < expected) {
-    std::fprintf(stderr, "magfloorctl: %d of %d %s services answered on DDS domain %u within %.1f s\n", answers, expected,
-                 service.c_str(), domain, o.timeout_s);
+  if (static_cast<int>(answers.size()) < expected) {
+    std::fprintf(stderr, "magfloorctl: %zu of %d %s services answered on DDS domain %u within %.1f s\n", answers.size(),
+                 expected, service.c_str(), domain, o.timeout_s);
     return 1;
   }
   return refused ? 1 : 0;
@@ -391,9 +380,19 @@ int main(int argc, char** argv) {
   simfault->add_option("--section", section, "section")->required();
   simfault->add_option("args", o.words, "drive number and fault: open-output1, open-output2, swapped-outputs, "
                                        "never-enables, lost-communication")->required();
+  auto* enable = app.add_subcommand("enable", "the controller of --mover: enable the drives and levitate");
+  auto* disable = app.add_subcommand("disable", "the controller of --mover: stop levitating (0 A), drives stay enabled");
+  std::string ki_action;
+  auto* ki = app.add_subcommand("ki", "the ki toggle: integrators of all axes but z on or off (§3.2)");
+  ki->add_option("action", ki_action, "on or off")->required()->check(CLI::IsMember({"on", "off"}));
+  auto* reset = app.add_subcommand("reset", "Auto Disable Reset: clear the controller's latched shut-off");
+  auto* sim = app.add_subcommand("sim", "inject a fault into the plant simulator: occlude on|off, block-laser HEAD on|off, "
+                                        "force FX FY FZ [TX TY TZ], push VX VY VZ [WX WY WZ], place X Y [YAW]");
+  sim->add_option("args", o.words, "fault and its values (SI)")->required();
   std::string parameter;
   double value = 0;
-  auto* set = app.add_subcommand("set", "change a parameter of a running planner: set planner.max_speed_m_per_s 0.5 "
+  auto* set = app.add_subcommand("set", "change a parameter of a running planner or controller: set "
+                                        "planner.max_speed_m_per_s 0.5, set controller.gains.kp.x 9000 "
                                         "(SI, the unit is in the name; bounds as in the schema)");
   set->add_option("parameter", parameter, "path in the installation schema")->required();
   set->add_option("value", value, "new value, SI")->required();
@@ -429,9 +428,20 @@ int main(int argc, char** argv) {
       return send_to_amplifiers(longer, domain, section, mf::msg::CMD_SELF_TEST, "");
     }
     if (*simfault) return send_to_amplifiers(o, domain, section, mf::msg::CMD_SIM_FAULT, mf::planner::join_words(o.words));
+    const auto zero = mf::planner::Vector6::Zero();
+    if (*enable) {
+      const int drives = send_command(o, domain, "controller", -1, 1, mf::msg::CMD_DRIVER_ENABLE, zero, {}, "");
+      return drives ? drives : send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_ENABLE, zero, {}, "");
+    }
+    if (*disable) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_DISABLE, zero, {}, "");
+    if (*ki) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_KI_TOGGLE, zero, {}, ki_action);
+    if (*reset) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_RESET, zero, {}, "");
+    if (*sim) return send_command(o, domain, "sim", -1, 1, mf::msg::CMD_SIM_FAULT, zero, {}, mf::planner::join_words(o.words));
     if (*set) {
       mf::planner::Vector6 v = mf::planner::Vector6::Zero();
       v[0] = value;
+      if (parameter.rfind("controller.", 0) == 0)
+        return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_SET_PARAMETER, v, {}, parameter);
       return send_to_planner(o, domain, mf::msg::CMD_SET_PARAMETER, v, {}, parameter);
     }
     return cmd_ping(o, domain);

@@ -22,6 +22,7 @@
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
 #include "common/realtime/periodic_timer.hpp"
+#include "common/realtime/scheduling.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/planner.hpp"
 #include "posePubSubTypes.h"
@@ -203,6 +204,7 @@ class PlannerService {
   }
 
   void realtime_loop() {
+    spdlog::info("1 kHz thread: {}", mf::realtime::use_realtime_scheduling(70));
     const int64_t period_ns = static_cast<int64_t>(core_.config().step_s * 1e9);
     mf::realtime::PeriodicTimer timer(period_ns);
     mf::msg::Reference msg;

@@ -7,5 +7,11 @@ magfloor_gtest(planner_service_test SOURCES planner_service_test.cpp
 add_dependencies(planner_service_test magfloor-planner magfloorctl)
 
 magfloor_gtest(amplifier_system_test SOURCES amplifier_test.cpp
-  DEPS magfloor_test_support magfloor_dds LABELS system TIMEOUT 240)
+  DEPS magfloor_test_support magfloor_dds magfloor_config LABELS system TIMEOUT 240)
 add_dependencies(amplifier_system_test magfloor-amplifier magfloorctl mf-dds-peer)
+
+magfloor_gtest(levitation_system_test SOURCES levitation_test.cpp
+  DEPS magfloor_test_support magfloor_dds nlohmann_json::nlohmann_json LABELS system TIMEOUT 240)
+add_dependencies(levitation_system_test magfloor-launch magfloor-supervisor magfloorctl magfloor-sim magfloor-amplifier
+  magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
+set_tests_properties(levitation_system_test system_up_test PROPERTIES FIXTURES_REQUIRED magnetics_table)

@@ -13,10 +13,17 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "systemPubSubTypes.h"
+#include "common/config/loader.hpp"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
 namespace {
+
+double deadline_ms() {
+  const auto inst = mf::config::load_installation_file(std::string(MAGFLOOR_SOURCE_ROOT) +
+                                                       "/deploy/config/magfloor-camera.textproto");
+  return inst.amplifier().target_deadline_s() * 1e3;
+}
 
 using namespace std::chrono_literals;
 
@@ -121,10 +128,10 @@ TEST(Amplifiers, EightSectionsEachFollowTheirOwnTargetsAndFailSafeWhenTheWriterD
     const double ramp_ms = (zero_ns[s] - failsafe_ns[s]) / 1e6;
     RecordProperty("section" + std::to_string(s) + "_failsafe_ms_ramp_ms",
                    std::to_string(to_failsafe_ms) + " " + std::to_string(ramp_ms));
-    // The 5 ms deadline, then 0 A within 2 ms (the ramp itself is held to 2 ms exactly in the section controller's
-    // unit test). Measured here through the feedback (1 ms apart, 1.5 ms of bus delay) of eight processes
-    // sharing two cores with this test: generous margins, the figures are recorded.
-    EXPECT_LT(to_failsafe_ms, 5.0 + 15.0) << "section " << s;
+    // The installation's deadline, then 0 A within 2 ms (the ramp itself is held to 2 ms exactly in the section
+    // controller's unit test). Measured here through the feedback (1 ms apart, 1.5 ms of bus delay) of eight
+    // processes sharing two cores with this test: generous margins, the figures are recorded.
+    EXPECT_LT(to_failsafe_ms, deadline_ms() + 15.0) << "section " << s;
     EXPECT_LE(ramp_ms, 2.0 + 1.5 + 15.0) << "section " << s;
   }
   for (auto& a : amps) a->signal(SIGTERM);

@@ -60,8 +60,10 @@ TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
   const auto text = ctl({"status"});
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("installation prototype64-camera: 1 section, 64 coils"), std::string::npos) << text.output;
-  // No plant, sensors or controller yet: the mover is known through its planner only.
-  EXPECT_NE(text.output.find("mover 0: no pose  no controller  planner idle"), std::string::npos) << text.output;
+  // The whole stack: plant, amplifier, camera gateway, fusion, controller and planner, each a process.
+  for (const char* instance : {"sim", "amplifier/0", "camera-gw", "pose-fusion", "controller/0", "planner/0"})
+    EXPECT_NE(text.output.find(instance), std::string::npos) << instance << " missing: " << text.output;
+  EXPECT_NE(text.output.find("mover 0: x"), std::string::npos) << text.output;
 
   const auto json = ctl({"status", "--json"});
   ASSERT_EQ(json.exit_code, 0) << json.output;

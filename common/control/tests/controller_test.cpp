@@ -122,7 +122,7 @@ TEST_F(ControllerTest, ShutoffLatchesAtZeroUntilReset) {
 
 TEST_F(ControllerTest, StalePoseNaNPoseAndSectionFaultShutOff) {
   levitate();
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < settings_.safety.stale_cycles; ++i) {
     c_.update(in_);  // the same frame again and again
   }
   EXPECT_EQ(c_.output().shutoff, Shutoff::kPoseStale);

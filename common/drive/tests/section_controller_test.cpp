@@ -117,6 +117,25 @@ TEST_F(Section, MissedTargetsRampEveryCoilToZeroWithinTwoMilliseconds) {
   EXPECT_EQ(resumed.state, SectionState::kActive);
 }
 
+TEST_F(Section, ASectionItsControllerReleasedGoesIdleWithoutAFailsafe) {
+  SectionInputs on;
+  on.request_drives_on = true;
+  cycle(false, on);
+  targets.assign(8, 2.0f);
+  run(40, true);
+  enable = false;  // the mover left: 0 A with enable low, then nothing
+  targets.assign(8, 0.0f);
+  const auto& released = cycle(true);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(released.applied_a[i], 0.0f);
+  bool failsafe = false;
+  for (int i = 0; i < 30; ++i) failsafe |= cycle(false).events.failsafe_deadline;
+  EXPECT_FALSE(failsafe);
+  EXPECT_EQ(cycle(false).state, SectionState::kIdle);
+  enable = true;  // the mover is back: fresh targets with enable high take the section straight on
+  targets.assign(8, 1.0f);
+  EXPECT_EQ(cycle(true).state, SectionState::kActive);
+}
+
 TEST_F(Section, ARepeatedCycleIsNotFresh) {
   SectionInputs on;
   on.request_drives_on = true;

@@ -1,0 +1,1 @@
+magfloor_library(magfloor_net SOURCES udp_socket.cpp DEPS)

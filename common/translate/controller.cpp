@@ -1,0 +1,100 @@
+#include "common/translate/controller.hpp"
+
+#include "common/translate/sensing.hpp"
+
+namespace mf::translate {
+namespace {
+
+void set_axis(mf::msg::Axis6& a, const mf::control::Vector6& v) {
+  a.x(v[0]);
+  a.y(v[1]);
+  a.z(v[2]);
+  a.alpha(v[3]);
+  a.beta(v[4]);
+  a.gamma(v[5]);
+}
+
+mf::control::Vector6 axis(const mf::msg::Axis6& a) {
+  mf::control::Vector6 v;
+  v << a.x(), a.y(), a.z(), a.alpha(), a.beta(), a.gamma();
+  return v;
+}
+
+}  // namespace
+
+void pose_input(const mf::msg::MoverPose& msg, mf::control::ControllerInputs& in) {
+  in.pose_valid = msg.valid();
+  // The controller counts frames itself (§3.4.2 (1)); the fusion's stale flag is for operators and its fallback.
+  in.pose_stale = false;
+  in.frame = msg.frame_number();
+  in.pose = pose6(msg.pose_in_global());  // the core stops a non-finite pose at its boundary
+}
+
+void reference_input(const mf::msg::Reference& msg, mf::control::ControllerInputs& in) {
+  in.reference_valid = true;
+  in.reference = pose6(msg.position_in_global());
+  in.reference_velocity = axis(msg.velocity_in_global());
+  in.feedforward = axis(msg.feedforward_in_global());
+}
+
+mf::control::SectionReport section_report(const mf::msg::CoilFeedback& msg) {
+  switch (msg.state()) {
+    case mf::msg::SECTION_IDLE: return mf::control::SectionReport::kIdle;
+    case mf::msg::SECTION_ACTIVE: return mf::control::SectionReport::kActive;
+    case mf::msg::SECTION_FAILSAFE: return mf::control::SectionReport::kFailsafe;
+    case mf::msg::SECTION_FAULT: return mf::control::SectionReport::kFault;
+    case mf::msg::SECTION_SELF_TEST: return mf::control::SectionReport::kSelfTest;
+    default: return mf::control::SectionReport::kUnknown;
+  }
+}
+
+void to_coil_targets(const mf::control::ControllerOutputs& out, const mf::control::SectionCommand& section, int coil_count,
+                     uint16_t mover_id, int64_t pose_measured_ns, int64_t now_ns, mf::msg::CoilTargets& msg) {
+  msg.section_id(static_cast<uint16_t>(section.section_id));
+  msg.mover_id(mover_id);
+  msg.cycle(out.cycle);
+  msg.enable(section.enable);
+  msg.coil_count(static_cast<uint16_t>(coil_count));
+  msg.stamp().measured_ns(pose_measured_ns);
+  msg.stamp().published_ns(now_ns);
+  auto& current = msg.current_a();
+  current.fill(0.0f);
+  if (!section.enable) return;
+  for (int i = 0; i < out.active.count; ++i) {
+    const int index = out.active.coil_index[i];
+    if (out.active.section_id[i] == section.section_id && index >= 0 && index < coil_count)
+      current[index] = static_cast<float>(out.allocation.current_a[i]);
+  }
+}
+
+void to_controller_status(const mf::control::ControllerOutputs& out, uint16_t mover_id, bool estimator_enabled,
+                          const CycleTiming& t, int64_t now_ns, mf::msg::ControllerStatus& msg) {
+  msg.mover_id(mover_id);
+  msg.stamp().measured_ns(t.pose_measured_ns);
+  msg.stamp().published_ns(now_ns);
+  msg.cycle(out.cycle);
+  msg.state(static_cast<uint8_t>(out.state));
+  msg.shutoff_reason(static_cast<uint8_t>(out.shutoff));
+  msg.shutoff_section(static_cast<int16_t>(out.shutoff_section));
+  auto& e = msg.error_in_global();
+  e.x_m(out.error[0]);
+  e.y_m(out.error[1]);
+  e.z_m(out.error[2]);
+  e.alpha_rad(out.error[3]);
+  e.beta_rad(out.error[4]);
+  e.gamma_rad(out.error[5]);
+  set_axis(msg.effort_p_in_global(), out.effort_p);
+  set_axis(msg.effort_i_in_global(), out.effort_i);
+  set_axis(msg.effort_d_in_global(), out.effort_d);
+  set_axis(msg.effort_ff_in_global(), out.effort_ff);
+  set_axis(msg.wrench_in_mover(), out.wrench_in_mover);
+  msg.max_abs_current_a(static_cast<float>(out.max_abs_current_a));
+  msg.active_coils(static_cast<uint16_t>(out.active.count));
+  msg.saturated_coils(static_cast<uint16_t>(out.allocation.saturated));
+  msg.coil_power_w(static_cast<float>(out.coil_power_w));
+  msg.cycle_time_ns(t.cycle_time_ns);
+  msg.overruns(t.overruns);
+  msg.estimator_enabled(estimator_enabled);
+}
+
+}  // namespace mf::translate

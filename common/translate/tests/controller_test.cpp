@@ -1,0 +1,56 @@
+#include "common/translate/controller.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mf::translate {
+namespace {
+
+TEST(TranslateController, TargetsCarryOnlyThisSectionsActiveCoils) {
+  mf::control::ControllerOutputs out;
+  out.cycle = 42;
+  out.active.count = 3;
+  out.active.section_id = {0, 1, 0};
+  out.active.coil_index = {5, 7, 63};
+  out.allocation.current_a.setZero();
+  out.allocation.current_a[0] = 1.5;
+  out.allocation.current_a[1] = -2.0;
+  out.allocation.current_a[2] = 3.0;
+  mf::control::SectionCommand s{0, true, true};
+  mf::msg::CoilTargets m;
+  to_coil_targets(out, s, 64, 1, 100, 200, m);
+  EXPECT_EQ(m.section_id(), 0);
+  EXPECT_EQ(m.cycle(), 42u);
+  EXPECT_TRUE(m.enable());
+  EXPECT_FLOAT_EQ(m.current_a()[5], 1.5f);
+  EXPECT_FLOAT_EQ(m.current_a()[63], 3.0f);
+  EXPECT_FLOAT_EQ(m.current_a()[7], 0.0f);  // section 1's coil
+  s.enable = false;  // a release: 0 A everywhere
+  to_coil_targets(out, s, 64, 1, 100, 200, m);
+  EXPECT_FALSE(m.enable());
+  EXPECT_FLOAT_EQ(m.current_a()[5], 0.0f);
+}
+
+TEST(TranslateController, PoseAndReferenceInputs) {
+  mf::msg::MoverPose p;
+  p.valid(true);
+  p.frame_number(9);
+  p.pose_in_global().z_m(0.006);
+  mf::control::ControllerInputs in;
+  pose_input(p, in);
+  EXPECT_TRUE(in.pose_valid);
+  EXPECT_EQ(in.frame, 9u);
+  EXPECT_EQ(in.pose[2], 0.006);
+  mf::msg::Reference r;
+  r.position_in_global().x_m(0.01);
+  r.feedforward_in_global().z(3);
+  reference_input(r, in);
+  EXPECT_TRUE(in.reference_valid);
+  EXPECT_EQ(in.reference[0], 0.01);
+  EXPECT_EQ(in.feedforward[2], 3);
+  mf::msg::CoilFeedback fb;
+  fb.state(mf::msg::SECTION_FAILSAFE);
+  EXPECT_EQ(section_report(fb), mf::control::SectionReport::kFailsafe);
+}
+
+}  // namespace
+}  // namespace mf::translate

@@ -1,0 +1,1 @@
+magfloor_service(magfloor-controller SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_control magfloor_realtime)

@@ -1,0 +1,1 @@
+magfloor_service(magfloor-pose-fusion SOURCES main.cpp DEPS magfloor_service magfloor_translate)

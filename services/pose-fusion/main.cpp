@@ -1,0 +1,96 @@
+// pose-fusion: mf/sensor/camera and/or mf/sensor/laser -> mf/pose, one per mover (thesis ch. 5), through the
+// common/sensing/pose_fusion core: the laser solve of §5.3 (with the calibrated frame pose, §5.4), unlimited yaw
+// (Algorithm 4.2), the sensor's frame counter, staleness after 5 frames, a jump-free fallback between sources.
+// One wait-set thread; nothing is done in a listener.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/dds/clock.hpp"
+#include "common/dds/listeners.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/sensing/laser_calibration.hpp"
+#include "common/realtime/scheduling.hpp"
+#include "common/service/runtime.hpp"
+#include "common/translate/sensing.hpp"
+#include "posePubSubTypes.h"
+#include "sensorPubSubTypes.h"
+
+namespace {
+
+mf::sensing::FusionSettings fusion_settings(const mf::config::Installation& inst) {
+  mf::sensing::FusionSettings s;
+  const auto& sensors = inst.sensors();
+  s.has_camera = sensors.has_camera();
+  s.has_laser = sensors.has_laser();
+  s.stale_frames = static_cast<int>(inst.controller().safety().stale_frames());
+  if (s.has_camera) s.camera_period_s = 1.0 / sensors.camera().frame_rate_hz();
+  if (s.has_laser) {
+    s.laser_period_s = 1.0 / sensors.laser().frame_rate_hz();
+    s.rig = mf::sensing::laser_rig(sensors.laser());
+    if (!sensors.laser().calibration_file().empty()) {
+      mf::sensing::apply_calibration(mf::sensing::load_calibration(sensors.laser().calibration_file()), s.rig);
+      spdlog::info("pose-fusion: laser frame pose from {}", sensors.laser().calibration_file());
+    }
+  }
+  return s;
+}
+
+int run(mf::service::Runtime& rt) {
+  const auto& inst = rt.installation();
+  const uint16_t mover = static_cast<uint16_t>(inst.movers(0).id());
+  mf::sensing::PoseFusion fusion;
+  fusion.configure(fusion_settings(inst));
+  std::optional<mf::dds::Reader<mf::msg::CameraFramePubSubType>> camera;
+  std::optional<mf::dds::Reader<mf::msg::LaserFramePubSubType>> laser;
+  if (inst.sensors().has_camera()) camera.emplace(rt.participant(), mf::dds::kCameraTopic, &rt.events());
+  if (inst.sensors().has_laser()) laser.emplace(rt.participant(), mf::dds::kLaserTopic, &rt.events());
+  mf::dds::Writer<mf::msg::MoverPosePubSubType> poses(rt.participant(), mf::dds::kPoseTopic, &rt.events());
+  rt.set_state(mf::service::Lifecycle::kActive,
+               fmt::format("mover {} from {}{}", mover, camera ? "camera " : "", laser ? "laser" : ""));
+  mf::msg::CameraFrame c;
+  mf::msg::LaserFrame l;
+  mf::msg::MoverPose out;
+  mf::dds::RepeatLimiter unsolved_log;
+  uint64_t unsolved = 0;
+  double h[8];
+  bool valid[8];
+  spdlog::info("sensor thread: {}", mf::realtime::use_realtime_scheduling(78));
+  while (!rt.stop_requested()) {
+    // Wake on the stream (the laser's alone when there is no camera), or after 2 ms to notice staleness.
+    if (camera) camera->wait_for_data(std::chrono::milliseconds(2));
+    else laser->wait_for_data(std::chrono::milliseconds(2));
+    if (camera)
+      while (camera->take(c))
+        if (c.mover_id() == mover)
+          fusion.camera(c.frame_number(), c.stamp().measured_ns(), c.valid(), mf::translate::pose6(c.pose_in_global()));
+    if (laser) {
+      while (laser->take(l)) {
+        if (l.mover_id() != mover) continue;
+        for (int k = 0; k < 8; ++k) {
+          h[k] = l.displacement_m()[k];
+          valid[k] = l.head_valid()[k];
+        }
+        const auto status = fusion.laser(l.frame_number(), l.stamp().measured_ns(), h, valid);
+        if (status != mf::sensing::LaserSolveStatus::kSolved) {
+          ++unsolved;
+          if (unsolved_log.allow(mf::dds::wall_ns()))
+            spdlog::warn("pose-fusion: laser frame {}: {} ({} so far)", l.frame_number(),
+                         mf::sensing::laser_solve_status_name(status), unsolved);
+        }
+      }
+    }
+    const int64_t now = mf::dds::wall_ns();
+    if (const auto fused = fusion.update(now)) {
+      mf::translate::to_mover_pose(*fused, mover, mf::dds::wall_ns(), out);
+      poses.write(out);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mf::service::Runtime::main(argc, argv, "pose-fusion", {}, [](mf::service::Runtime& rt) { return run(rt); });
+}

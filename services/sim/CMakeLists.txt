@@ -1,0 +1,1 @@
+magfloor_service(magfloor-sim SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_plant magfloor_net magfloor_realtime)

@@ -1,0 +1,200 @@
+// sim: the plant simulator in real time (issue 4). The common/plant cores stepped at the installation's rate
+// (10 kHz) against CLOCK_MONOTONIC, in 1 ms batches: currents from mf/coil_feedback (what the amplifiers
+// measured), the ground-truth magnetics, contact and eddy drag; the Vicon object stream and the laser frames out
+// over UDP in their real formats; the true pose on mf/sim/truth at 1 kHz; faults injected on command.
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "coilsPubSubTypes.h"
+#include "common/dds/clock.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/geometry/euler.hpp"
+#include "common/net/udp_socket.hpp"
+#include "common/plant/camera_model.hpp"
+#include "common/plant/from_config.hpp"
+#include "common/plant/laser_model.hpp"
+#include "common/plant/sim_fault.hpp"
+#include "common/realtime/periodic_timer.hpp"
+#include "common/realtime/scheduling.hpp"
+#include "common/sensing/laser_codec.hpp"
+#include "common/service/runtime.hpp"
+#include "common/translate/sim.hpp"
+#include "posePubSubTypes.h"
+
+namespace {
+
+mf::plant::CameraModelSettings camera_settings(const mf::config::Installation& inst) {
+  const auto& c = inst.sensors().camera();
+  mf::plant::CameraModelSettings s;
+  s.frame_rate_hz = c.frame_rate_hz();
+  s.processing_delay_s = c.processing_delay_s();
+  s.period_jitter = c.period_jitter();
+  s.late_frame_probability = c.late_frame_probability();
+  s.late_frame_fraction = c.late_frame_fraction();
+  s.occlusion_probability = c.occlusion_probability();
+  const auto& n = c.noise();
+  s.noise_sigma << n.x_m(), n.y_m(), n.z_m(), n.alpha_rad(), n.beta_rad(), n.gamma_rad();
+  s.seed = inst.simulation().seed() * 7919 + 1;
+  return s;
+}
+
+class SimService {
+ public:
+  SimService(mf::service::Runtime& rt, std::shared_ptr<const mf::plant::PlantModels> models)
+      : rt_(rt),
+        inst_(rt.installation()),
+        models_(std::move(models)),
+        plant_(mf::plant::make_plant(inst_, *models_, inst_.simulation().seed())),
+        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()),
+        truth_(rt.participant(), mf::dds::kSimTruthTopic, &rt.events()) {
+    const auto& sensors = inst_.sensors();
+    if (sensors.has_camera()) {
+      camera_.emplace(camera_settings(inst_));
+      camera_socket_.emplace(mf::net::UdpSocket::connect(sensors.camera().send_to(), static_cast<uint16_t>(sensors.camera().port())));
+    }
+    if (sensors.has_laser()) {
+      mf::plant::LaserModelSettings ls;
+      ls.frame_rate_hz = sensors.laser().frame_rate_hz();
+      ls.seed = inst_.simulation().seed() * 104729 + 3;
+      laser_.emplace(mf::sensing::laser_rig(sensors.laser()), ls);
+      laser_socket_.emplace(mf::net::UdpSocket::connect(sensors.laser().send_to(), static_cast<uint16_t>(sensors.laser().port())));
+    }
+  }
+
+  int run() {
+    rt_.on_command([this](const mf::msg::Command& c) { return on_command(c); });
+    std::thread loop([this] { realtime_loop(); });
+    const auto& t = plant_->truth().pose;
+    rt_.set_state(mf::service::Lifecycle::kActive,
+                  fmt::format("{} coils at {:.0f} Hz; mover resting at ({:.1f}, {:.1f}) mm", plant_->coil_count(),
+                              1.0 / plant_->settings().step_s, t[0] * 1e3, t[1] * 1e3));
+    while (!rt_.wait_for_stop(std::chrono::milliseconds(200))) {
+    }
+    loop.join();
+    return 0;
+  }
+
+ private:
+  mf::service::CommandResult on_command(const mf::msg::Command& c) {
+    if (c.kind() != mf::msg::CMD_SIM_FAULT) return {false, "the simulator takes simfault commands only"};
+    mf::plant::SimFault f;
+    if (auto why = mf::plant::parse_sim_fault(c.text().to_string(), f); !why.empty()) return {false, why};
+    if (f.kind == mf::plant::SimFault::kOcclude && !camera_) return {false, "this installation has no camera"};
+    if (f.kind == mf::plant::SimFault::kBlockLaser && !laser_) return {false, "this installation has no laser rig"};
+    std::lock_guard lock(fault_mutex_);
+    pending_ = f;
+    return {true, "injected: " + c.text().to_string()};
+  }
+
+  void apply(const mf::plant::SimFault& f) {
+    using K = mf::plant::SimFault;
+    switch (f.kind) {
+      case K::kOcclude: camera_->set_occluded(f.on); break;
+      case K::kBlockLaser: laser_->set_blocked(f.head, f.on); break;
+      case K::kForce: plant_->set_disturbance(f.values); break;
+      case K::kPush: plant_->push(f.values); break;
+      case K::kPlace: plant_->place_resting(f.values[0], f.values[1], f.values[2]); break;
+    }
+  }
+
+  void emit_sensors(double t) {
+    const auto& truth = plant_->truth();
+    if (camera_) {
+      camera_->observe(t, truth.pose);
+      mf::plant::CameraFrameOut f;
+      while (camera_->deliver(t, f)) {
+        vicon_.frame_number = f.frame_number;
+        vicon_.count = 1;
+        mf::translate::to_vicon_object(f, inst_.movers(0).name(), vicon_.objects[0]);
+        const size_t n = mf::sensing::encode_vicon(vicon_, datagram_.data(), datagram_.size());
+        if (n) camera_socket_->send(datagram_.data(), n);
+      }
+    }
+    if (laser_) {
+      const auto& s = plant_->body().state();
+      laser_->observe(t, plant_->body().origin_of(s), s.mover_to_global.toRotationMatrix());
+      mf::sensing::LaserDatagram d;
+      while (laser_->deliver(t, d)) {
+        d.rig_id = static_cast<uint16_t>(inst_.sensors().laser().rig_id());
+        const size_t n = mf::sensing::encode_laser(d, datagram_.data(), datagram_.size());
+        if (n) laser_socket_->send(datagram_.data(), n);
+      }
+    }
+  }
+
+  void realtime_loop() {
+    spdlog::info("plant thread: {}", mf::realtime::use_realtime_scheduling(85));
+    // A quarter-millisecond tick: sensor frames leave within 0.25 ms of when they are due (a 1 ms tick would batch
+    // them onto the controller's own period). Behind by more than 5 ms: let simulated time slip rather than spiral.
+    constexpr int64_t kTickNs = 250'000;
+    constexpr int kTicksPerTruth = 4;
+    const int max_steps_per_tick = static_cast<int>(0.005 / plant_->settings().step_s);
+    mf::realtime::PeriodicTimer timer(kTickNs);
+    const int64_t start = mf::dds::monotonic_ns();
+    const double dt = plant_->settings().step_s;
+    double slipped_s = 0;
+    uint64_t tick = 0;
+    mf::msg::CoilFeedback fb;
+    mf::msg::SimTruth truth;
+    const uint16_t mover = static_cast<uint16_t>(inst_.movers(0).id());
+    while (!rt_.stop_requested()) {
+      if (fault_mutex_.try_lock()) {  // never wait for the command thread
+        if (pending_) apply(*pending_);
+        pending_.reset();
+        fault_mutex_.unlock();
+      }
+      while (tick % kTicksPerTruth == 0 && feedback_.take(fb)) plant_->set_section_currents(fb.section_id(), fb.measured_current_a().data(), fb.coil_count());
+      const double target = (mf::dds::monotonic_ns() - start) * 1e-9 - slipped_s;
+      int steps = 0;
+      while (plant_->truth().time_s + 0.5 * dt < target) {
+        if (++steps > max_steps_per_tick) {
+          slipped_s += target - plant_->truth().time_s;
+          break;
+        }
+        plant_->step();
+        emit_sensors(plant_->truth().time_s);
+      }
+      if (++tick % kTicksPerTruth == 0) {
+        mf::translate::to_sim_truth(plant_->truth(), mover, mf::dds::wall_ns(), truth);
+        truth_.write(truth);
+      }
+      timer.wait_next();
+    }
+    spdlog::info("sim: {:.1f} s simulated, {:.3f} s slipped, {} overruns", plant_->truth().time_s, slipped_s, timer.overruns());
+  }
+
+  mf::service::Runtime& rt_;
+  mf::config::Installation inst_;
+  std::shared_ptr<const mf::plant::PlantModels> models_;
+  std::unique_ptr<mf::plant::Plant> plant_;
+  std::optional<mf::plant::CameraModel> camera_;
+  std::optional<mf::plant::LaserModel> laser_;
+  std::optional<mf::net::UdpSocket> camera_socket_, laser_socket_;
+  mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback_;
+  mf::dds::Writer<mf::msg::SimTruthPubSubType> truth_;
+  mf::sensing::ViconFrame vicon_;
+  std::array<uint8_t, 1024> datagram_{};
+  std::mutex fault_mutex_;
+  std::optional<mf::plant::SimFault> pending_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mf::service::Runtime::main(argc, argv, "sim", {}, [](mf::service::Runtime& rt) {
+    std::shared_ptr<const mf::plant::PlantModels> models;
+    try {
+      models = mf::plant::load_plant_models(rt.installation());
+    } catch (const std::exception& e) {
+      spdlog::error("sim: {}", e.what());
+      return 2;
+    }
+    SimService service(rt, std::move(models));
+    return service.run();
+  });
+}
