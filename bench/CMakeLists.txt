@@ -6,3 +6,5 @@ magfloor_benchmark(controller_bench SOURCES controller_bench.cpp DEPS magfloor_c
 target_compile_definitions(controller_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
 magfloor_benchmark(plant_bench SOURCES plant_bench.cpp DEPS magfloor_plant magfloor_config)
 target_compile_definitions(plant_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
+magfloor_benchmark(sensing_bench SOURCES sensing_bench.cpp DEPS magfloor_sensing magfloor_config)
+target_compile_definitions(sensing_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
