@@ -52,7 +52,7 @@ const SectionOutputs& SectionController::update(const SectionInputs& in, const D
   // repeats the last cycle is not fresh: a stuck writer (or a transport replaying it) does not hold the deadline.
   const bool fresh = in.new_targets && in.target_a && !(ever_received_ && in.target_cycle == out_.applied_target_cycle);
   if (fresh) {
-    cycles_since_target_ = 0;
+    since_target_ns_ = 0;
     ever_received_ = true;
     if (!in.target_enable) seen_disable_since_failsafe_ = true;
     enable_ = in.target_enable;
@@ -71,12 +71,16 @@ const SectionOutputs& SectionController::update(const SectionInputs& in, const D
       target_[i] = t;
     }
   }
-  // The deadline counts this loop's own cycles, not wall time: a dead controller stops the targets while the
-  // fieldbus keeps cycling, but a host that froze for a few ms (its timer skips the lost cycles) is no fault of
-  // the controller's. DDS's own deadline miss (a wall-clock timer) is counted and reported, not acted on.
-  if (!fresh && cycles_since_target_ < (1 << 30)) ++cycles_since_target_;
+  // The deadline counts time between this loop's cycles, each gap at most two periods: a dead controller stops
+  // the targets while the fieldbus keeps cycling, but a host that froze for some ms (the loop's timer skips the
+  // lost cycles) is no fault of the controller's. DDS's own deadline miss (a wall-clock timer) is counted and
+  // reported, not acted on.
+  const int64_t cycle_ns = static_cast<int64_t>(config_.cycle_s * 1e9);
+  if (!fresh && last_now_ns_ > 0)
+    since_target_ns_ = std::min<int64_t>(since_target_ns_ + std::min(in.now_ns - last_now_ns_, 2 * cycle_ns), int64_t{1} << 50);
+  last_now_ns_ = in.now_ns;
   const bool stale = !ever_received_ || !in.controller_alive ||
-                     cycles_since_target_ * config_.cycle_s > config_.target_deadline_s + 1e-9;
+                     since_target_ns_ > static_cast<int64_t>(config_.target_deadline_s * 1e9);
 
   bool any_fault = false;
   for (int d = 0; d < drives; ++d) {

@@ -81,7 +81,8 @@ class SectionController {
   SectionOutputs out_;
   std::array<float, kMaxCoils> target_{};  // last accepted targets, A
   std::array<float, kMaxCoils> ramp_from_{};
-  int cycles_since_target_ = 0;
+  int64_t since_target_ns_ = 0;
+  int64_t last_now_ns_ = 0;
   bool ever_received_ = false;
   bool enable_ = false;
   bool seen_disable_since_failsafe_ = false;

@@ -108,6 +108,7 @@ void Runtime::set_state(Lifecycle state, const std::string& detail) {
     // new reader, so leaving them to the normal scheduler would be priority inversion on a busy host.
     const int raised = mf::realtime::raise_threads_except(participant_threads_, 60);
     const int participant = mf::realtime::raise_threads_except({}, 40);
+    mf::realtime::use_realtime_scheduling(30);  // this thread reports events and state: above ordinary processes too
     spdlog::debug("{} threads raised to SCHED_FIFO 60, {} to 40", raised, participant);
   }
   state_ = state;

@@ -2,7 +2,12 @@
 <!-- MagFloor Fast DDS 2.9 QoS profiles. The default participant profile keeps all traffic on this host:
      shared memory plus UDP bound to the loopback interface only (an interface whitelist). Deployment profiles
      that use real interfaces are opt-in (the installation's network.participant_profile).
-     Topic profiles: deploy/topics.textproto lists each topic with its writer, readers, rate and these names. -->
+     Topic profiles: deploy/topics.textproto lists each topic with its writer, readers, rate and these names.
+     Data sharing: AUTOMATIC on the sensor, pose, reference and truth streams (same-host readers get each sample
+     from shared memory through their own listener thread, which the services raise above discovery, see
+     common/realtime/scheduling.hpp); OFF where readers filter by content (mf/coil_targets, mf/coil_feedback) or
+     are many (mf/controller/status, one per amplifier), since a data-sharing reader filters on its own side and
+     would wake for every section's sample. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -220,7 +225,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -231,7 +236,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -243,7 +248,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -254,7 +259,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -267,7 +272,7 @@
         <deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>40000000</nanosec></announcement_period></liveliness>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -279,7 +284,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration></liveliness>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

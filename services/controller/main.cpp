@@ -260,6 +260,18 @@ class ControllerService {
       publish_observations(out);
       timer.wait_next();
     }
+    // Stopping: release every section it drove (0 A, enable low) rather than leave them to their fail-safe.
+    core_.disable_control();
+    for (int i = 0; i < 4; ++i) {
+      const mc::ControllerOutputs& out = core_.update(in);
+      for (int k = 0; k < out.section_count; ++k) {
+        if (!out.sections[k].publish) continue;
+        mf::translate::to_coil_targets(out, out.sections[k], sections_[slot_of_[out.sections[k].section_id]].coils,
+                                       mover_id_, pose_ns, mf::dds::wall_ns(), targets);
+        targets_.write(targets);
+      }
+      timer.wait_next();
+    }
   }
 
   // How many cycles at most went by without a new frame: handed to the main thread, which logs it.

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/realtime/scheduling.hpp"
 #include "common/dds/event_publisher.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
@@ -110,7 +111,12 @@ int main(int argc, char** argv) {
   if (const char* profile = std::getenv("MAGFLOOR_TEST_DDS_PROFILE"); profile && *profile) options.profile = profile;
   mf::dds::Participant participant(options);
   if (mode == "echo") return run_echo(participant);
-  if (mode == "publish-targets") return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);
+  if (mode == "publish-targets") {
+    // It stands in for the controller: scheduled like one (services raise their threads the same way).
+    mf::realtime::raise_threads_except({}, 40);
+    mf::realtime::use_realtime_scheduling(75);
+    return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);
+  }
   if (mode == "watch-targets") return run_watch_targets(participant);
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
   return 2;

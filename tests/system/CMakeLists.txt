@@ -7,7 +7,7 @@ magfloor_gtest(planner_service_test SOURCES planner_service_test.cpp
 add_dependencies(planner_service_test magfloor-planner magfloorctl)
 
 magfloor_gtest(amplifier_system_test SOURCES amplifier_test.cpp
-  DEPS magfloor_test_support magfloor_dds magfloor_config LABELS system TIMEOUT 240)
+  DEPS magfloor_test_support magfloor_dds magfloor_config magfloor_realtime LABELS system TIMEOUT 240)
 add_dependencies(amplifier_system_test magfloor-amplifier magfloorctl mf-dds-peer)
 
 magfloor_gtest(levitation_system_test SOURCES levitation_test.cpp

@@ -19,6 +19,11 @@
 namespace mf::testing {
 namespace {
 
+// Eight amplifiers, the writer and this observer on two cores: with real-time threads in the services the
+// observer and the writer (ordinary processes) would be the ones starved. Fair scheduling for all here; the
+// levitation test runs the real-time configuration.
+const bool kFairScheduling = [] { return ::setenv("MAGFLOOR_REALTIME", "off", 1) == 0; }();
+
 double deadline_ms() {
   const auto inst = mf::config::load_installation_file(std::string(MAGFLOOR_SOURCE_ROOT) +
                                                        "/deploy/config/magfloor-camera.textproto");
@@ -60,6 +65,7 @@ TEST(Amplifiers, EightSectionsEachFollowTheirOwnTargetsAndFailSafeWhenTheWriterD
   mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback(participant, mf::dds::kCoilFeedbackTopic, nullptr, nullptr,
                                                             [](auto& q) { q.history().depth = 64; });
   mf::dds::Reader<mf::msg::EventPubSubType> events(participant, mf::dds::kEventsTopic);
+
   ASSERT_EQ(ctl({"drives", "on"}), 0);
   Process writer({test_bin_path("mf-dds-peer"), "publish-targets", domain, std::to_string(kSections)});
 
