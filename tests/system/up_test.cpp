@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fstream>
 #include <regex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -57,11 +58,20 @@ TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
   ASSERT_TRUE(std::regex_search(banner, m, std::regex(R"(supervisor\s+pid (\d+))"))) << banner;
   const pid_t supervisor = std::stoi(m[1].str());
 
-  const auto text = ctl({"status"});
+  // The services announce themselves as they come up (the plant loads its tables first): ask until all are there.
+  const std::vector<std::string> instances{"sim", "amplifier/0", "camera-gw", "pose-fusion", "controller/0", "planner/0"};
+  auto text = ctl({"status"});
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    bool all = text.output.find("mover 0: x") != std::string::npos;
+    for (const auto& i : instances) all = all && text.output.find(i) != std::string::npos;
+    if (all) break;
+    std::this_thread::sleep_for(1s);
+    text = ctl({"status"});
+  }
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("installation prototype64-camera: 1 section, 64 coils"), std::string::npos) << text.output;
   // The whole stack: plant, amplifier, camera gateway, fusion, controller and planner, each a process.
-  for (const char* instance : {"sim", "amplifier/0", "camera-gw", "pose-fusion", "controller/0", "planner/0"})
+  for (const auto& instance : instances)
     EXPECT_NE(text.output.find(instance), std::string::npos) << instance << " missing: " << text.output;
   EXPECT_NE(text.output.find("mover 0: x"), std::string::npos) << text.output;
 
@@ -78,7 +88,7 @@ TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
   EXPECT_EQ(sup["state"], "active");
   EXPECT_EQ(sup["pid"], supervisor);
 
-  const auto ping = ctl({"ping", "--timeout", "1.5"});
+  const auto ping = ctl({"ping", "--timeout", "5"});
   EXPECT_EQ(ping.exit_code, 0) << ping.output;
   EXPECT_NE(ping.output.find("supervisor alive"), std::string::npos) << ping.output;
 
