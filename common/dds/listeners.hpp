@@ -29,6 +29,17 @@ class RepeatLimiter {
   int64_t last_ns_ = 0;
 };
 
+// A count of something dropped (a malformed datagram, by reason) and the throttle for logging it.
+struct DropCount {
+  uint64_t count = 0;
+  RepeatLimiter limiter;
+  // Counts one; true if it may be logged now.
+  bool add(int64_t now_ns) {
+    ++count;
+    return limiter.allow(now_ns);
+  }
+};
+
 class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
  public:
   WriterHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}

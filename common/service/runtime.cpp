@@ -251,4 +251,11 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   return code;
 }
 
+int with_mover(Runtime& rt, int mover_id, const std::function<int(int)>& body) {
+  for (int i = 0; i < rt.installation().movers_size(); ++i)
+    if (static_cast<int>(rt.installation().movers(i).id()) == mover_id) return body(i);
+  spdlog::error("mover {} is not in installation {}", mover_id, rt.installation().name());
+  return 2;
+}
+
 }  // namespace mf::service

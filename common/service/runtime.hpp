@@ -38,6 +38,11 @@ struct ServiceOptions {
   std::string instance;           // defaults to the service name
 };
 
+class Runtime;
+// A per-mover service's body: the mover `mover_id` of the installation found (its index), or exit 2 with the reason
+// logged. Runs `body(index)` otherwise.
+int with_mover(Runtime& rt, int mover_id, const std::function<int(int)>& body);
+
 class Runtime {
  public:
   // Runs `body` inside a fully set-up runtime and returns the process exit code. `add_options` adds the

@@ -1,26 +1,8 @@
 #include "common/translate/controller.hpp"
 
-#include "common/translate/sensing.hpp"
+#include "common/translate/axes.hpp"
 
 namespace mf::translate {
-namespace {
-
-void set_axis(mf::msg::Axis6& a, const mf::control::Vector6& v) {
-  a.x(v[0]);
-  a.y(v[1]);
-  a.z(v[2]);
-  a.alpha(v[3]);
-  a.beta(v[4]);
-  a.gamma(v[5]);
-}
-
-mf::control::Vector6 axis(const mf::msg::Axis6& a) {
-  mf::control::Vector6 v;
-  v << a.x(), a.y(), a.z(), a.alpha(), a.beta(), a.gamma();
-  return v;
-}
-
-}  // namespace
 
 void pose_input(const mf::msg::MoverPose& msg, mf::control::ControllerInputs& in) {
   in.pose_valid = msg.valid();
@@ -33,8 +15,8 @@ void pose_input(const mf::msg::MoverPose& msg, mf::control::ControllerInputs& in
 void reference_input(const mf::msg::Reference& msg, mf::control::ControllerInputs& in) {
   in.reference_valid = true;
   in.reference = pose6(msg.position_in_global());
-  in.reference_velocity = axis(msg.velocity_in_global());
-  in.feedforward = axis(msg.feedforward_in_global());
+  in.reference_velocity = axis6(msg.velocity_in_global());
+  in.feedforward = axis6(msg.feedforward_in_global());
 }
 
 mf::control::SectionReport section_report(const mf::msg::CoilFeedback& msg) {
@@ -76,18 +58,12 @@ void to_controller_status(const mf::control::ControllerOutputs& out, uint16_t mo
   msg.state(static_cast<uint8_t>(out.state));
   msg.shutoff_reason(static_cast<uint8_t>(out.shutoff));
   msg.shutoff_section(static_cast<int16_t>(out.shutoff_section));
-  auto& e = msg.error_in_global();
-  e.x_m(out.error[0]);
-  e.y_m(out.error[1]);
-  e.z_m(out.error[2]);
-  e.alpha_rad(out.error[3]);
-  e.beta_rad(out.error[4]);
-  e.gamma_rad(out.error[5]);
-  set_axis(msg.effort_p_in_global(), out.effort_p);
-  set_axis(msg.effort_i_in_global(), out.effort_i);
-  set_axis(msg.effort_d_in_global(), out.effort_d);
-  set_axis(msg.effort_ff_in_global(), out.effort_ff);
-  set_axis(msg.wrench_in_mover(), out.wrench_in_mover);
+  set_pose6(msg.error_in_global(), out.error);
+  set_axis6(msg.effort_p_in_global(), out.effort_p);
+  set_axis6(msg.effort_i_in_global(), out.effort_i);
+  set_axis6(msg.effort_d_in_global(), out.effort_d);
+  set_axis6(msg.effort_ff_in_global(), out.effort_ff);
+  set_axis6(msg.wrench_in_mover(), out.wrench_in_mover);
   msg.max_abs_current_a(static_cast<float>(out.max_abs_current_a));
   msg.active_coils(static_cast<uint16_t>(out.active.count));
   msg.saturated_coils(static_cast<uint16_t>(out.allocation.saturated));

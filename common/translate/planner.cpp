@@ -2,14 +2,13 @@
 
 #include <fmt/format.h>
 
+#include "common/translate/axes.hpp"
 #include "common/translate/text.hpp"
 
 namespace mf::translate {
 
 void pose_input(const mf::msg::MoverPose& msg, mf::planner::PlannerInputs& in) {
-  const auto& p = msg.pose_in_global();
-  mf::planner::Vector6 v;
-  v << p.x_m(), p.y_m(), p.z_m(), p.alpha_rad(), p.beta_rad(), p.gamma_rad();
+  const mf::planner::Vector6 v = pose6(msg.pose_in_global());
   if (!msg.valid() || !v.allFinite()) return;
   in.measured = v;
   in.pose_valid = true;
@@ -19,23 +18,9 @@ void to_reference(const mf::planner::PlannerOutput& out, int64_t now_ns, mf::msg
   msg.stamp().measured_ns(now_ns);
   msg.stamp().published_ns(now_ns);
   msg.step(out.step);
-  auto& p = msg.position_in_global();
-  p.x_m(out.position[0]);
-  p.y_m(out.position[1]);
-  p.z_m(out.position[2]);
-  p.alpha_rad(out.position[3]);
-  p.beta_rad(out.position[4]);
-  p.gamma_rad(out.position[5]);
-  auto put = [](mf::msg::Axis6& a, const mf::planner::Vector6& v) {
-    a.x(v[0]);
-    a.y(v[1]);
-    a.z(v[2]);
-    a.alpha(v[3]);
-    a.beta(v[4]);
-    a.gamma(v[5]);
-  };
-  put(msg.velocity_in_global(), out.velocity);
-  put(msg.feedforward_in_global(), out.feedforward);
+  set_pose6(msg.position_in_global(), out.position);
+  set_axis6(msg.velocity_in_global(), out.velocity);
+  set_axis6(msg.feedforward_in_global(), out.feedforward);
   msg.log_run(out.log_run);
   msg.run_id(out.run_id);
 }

@@ -8,22 +8,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void set_pose(mf::msg::Pose6& m, const mf::sensing::Pose6& p) {
-  m.x_m(p[0]);
-  m.y_m(p[1]);
-  m.z_m(p[2]);
-  m.alpha_rad(p[3]);
-  m.beta_rad(p[4]);
-  m.gamma_rad(p[5]);
-}
 
 }  // namespace
 
-mf::sensing::Pose6 pose6(const mf::msg::Pose6& m) {
-  mf::sensing::Pose6 p;
-  p << m.x_m(), m.y_m(), m.z_m(), m.alpha_rad(), m.beta_rad(), m.gamma_rad();
-  return p;
-}
 
 void to_camera_frame(const mf::sensing::ViconObject& o, uint16_t mover_id, uint32_t frame, int64_t received_ns,
                      mf::msg::CameraFrame& msg) {
@@ -40,7 +27,7 @@ void to_camera_frame(const mf::sensing::ViconObject& o, uint16_t mover_id, uint3
     p << o.translation_mm[0] * 1e-3, o.translation_mm[1] * 1e-3, o.translation_mm[2] * 1e-3, o.rotation_rad[0],
         o.rotation_rad[1], o.rotation_rad[2];
   }
-  set_pose(msg.pose_in_global(), p);
+  set_pose6(msg.pose_in_global(), p);
 }
 
 void to_laser_frame(const mf::sensing::LaserDatagram& d, uint16_t mover_id, const std::array<double, 8>& offsets,
@@ -64,7 +51,7 @@ void to_mover_pose(const mf::sensing::FusedPose& p, uint16_t mover_id, int64_t n
   msg.source(static_cast<uint8_t>(p.source));
   msg.valid(p.valid);
   msg.stale(p.stale);
-  set_pose(msg.pose_in_global(), p.valid ? p.pose : mf::sensing::Pose6::Constant(kNaN));
+  set_pose6(msg.pose_in_global(), p.valid ? p.pose : mf::sensing::Pose6::Constant(kNaN));
 }
 
 }  // namespace mf::translate

@@ -1,6 +1,7 @@
 #pragma once
 // Sensor wire formats and fusion <-> mf/sensor/camera, mf/sensor/laser and mf/pose.
 #include "common/sensing/laser_codec.hpp"
+#include "common/translate/axes.hpp"
 #include "common/sensing/pose_fusion.hpp"
 #include "common/sensing/vicon_codec.hpp"
 #include "pose.h"
@@ -16,6 +17,5 @@ void to_laser_frame(const mf::sensing::LaserDatagram& d, uint16_t mover_id, cons
                     int64_t received_ns, mf::msg::LaserFrame& msg);
 // The fused pose as published.
 void to_mover_pose(const mf::sensing::FusedPose& p, uint16_t mover_id, int64_t now_ns, mf::msg::MoverPose& msg);
-mf::sensing::Pose6 pose6(const mf::msg::Pose6& p);
 
 }  // namespace mf::translate

@@ -19,11 +19,6 @@
 
 namespace {
 
-// One counter and one log throttle per reason a datagram is dropped.
-struct DropCounter {
-  uint64_t count = 0;
-  mf::dds::RepeatLimiter limiter;
-};
 
 int run(mf::service::Runtime& rt, const std::string& listen, int port_override) {
   const auto& cam = rt.installation().sensors().camera();
@@ -36,14 +31,13 @@ int run(mf::service::Runtime& rt, const std::string& listen, int port_override) 
                fmt::format("Vicon object stream on {}:{}, {} movers", listen.empty() ? cam.listen_address() : listen,
                            socket.local_port(), movers.size()));
   std::array<uint8_t, mf::sensing::kViconMaxDatagramBytes + 1> buffer{};
-  std::map<int, DropCounter> drops;  // by ViconError, plus -1 for unknown objects
+  std::map<int, mf::dds::DropCount> drops;  // by ViconError, plus -1 for unknown objects
   mf::sensing::ViconFrame frame;
   mf::msg::CameraFrame msg;
   uint64_t published = 0;
   auto drop = [&](int reason, const std::string& what, int64_t now) {
-    DropCounter& d = drops[reason];
-    ++d.count;
-    if (d.limiter.allow(now)) spdlog::warn("camera-gw: dropped a datagram: {} ({} so far)", what, d.count);
+    mf::dds::DropCount& d = drops[reason];
+    if (d.add(now)) spdlog::warn("camera-gw: dropped a datagram: {} ({} so far)", what, d.count);
   };
   spdlog::info("sensor thread: {}", mf::realtime::use_realtime_scheduling(80));
   while (!rt.stop_requested()) {

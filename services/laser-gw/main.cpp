@@ -20,10 +20,6 @@
 
 namespace {
 
-struct DropCounter {
-  uint64_t count = 0;
-  mf::dds::RepeatLimiter limiter;
-};
 
 int run(mf::service::Runtime& rt, int port_override) {
   const auto& laser = rt.installation().sensors().laser();
@@ -39,7 +35,7 @@ int run(mf::service::Runtime& rt, int port_override) {
   rt.set_state(mf::service::Lifecycle::kActive,
                fmt::format("laser rig {} on {}:{}", laser.rig_id(), laser.listen_address(), socket.local_port()));
   std::array<uint8_t, 256> buffer{};
-  std::map<int, DropCounter> drops;
+  std::map<int, mf::dds::DropCount> drops;
   mf::sensing::LaserDatagram frame;
   mf::msg::LaserFrame msg;
   spdlog::info("sensor thread: {}", mf::realtime::use_realtime_scheduling(80));
@@ -48,9 +44,8 @@ int run(mf::service::Runtime& rt, int port_override) {
     if (n <= 0) continue;
     const int64_t received = mf::dds::wall_ns();
     auto drop = [&](int reason, const std::string& what) {
-      DropCounter& d = drops[reason];
-      ++d.count;
-      if (d.limiter.allow(received)) spdlog::warn("laser-gw: dropped a frame: {} ({} so far)", what, d.count);
+      mf::dds::DropCount& d = drops[reason];
+      if (d.add(received)) spdlog::warn("laser-gw: dropped a frame: {} ({} so far)", what, d.count);
     };
     const auto err = n > static_cast<long>(buffer.size())
                          ? mf::sensing::LaserDecodeError::kWrongSize

@@ -347,14 +347,9 @@ int main(int argc, char** argv) {
   return mf::service::Runtime::main(
       argc, argv, "planner", [&](CLI::App& app) { app.add_option("--mover", mover, "mover id")->capture_default_str(); },
       [&](mf::service::Runtime& rt) {
-        int index = -1;
-        for (int i = 0; i < rt.installation().movers_size(); ++i)
-          if (static_cast<int>(rt.installation().movers(i).id()) == mover) index = i;
-        if (index < 0) {
-          spdlog::error("mover {} is not in installation {}", mover, rt.installation().name());
-          return 2;
-        }
-        PlannerService service(rt, index);
-        return service.run();
+        return mf::service::with_mover(rt, mover, [&](int index) {
+          PlannerService service(rt, index);
+          return service.run();
+        });
       });
 }
