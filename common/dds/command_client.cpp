@@ -18,8 +18,8 @@ std::vector<CommandAnswer> CommandClient::send(const CommandRequest& r, int expe
   if (!commands_.wait_for_readers(expected, timeout)) return answers;
   // Replies are reliable and volatile: a service's reply writer must have matched this reader before it answers.
   // Every service that reads commands writes replies; wait for as many, then a moment for the rest of discovery.
-  // At most a second of it: the answers need the rest of the time.
-  const auto matched_by = std::chrono::steady_clock::now() + std::min<std::chrono::milliseconds>(timeout / 3, std::chrono::seconds(1));
+  // At most half the timeout: the answers need the rest.
+  const auto matched_by = std::chrono::steady_clock::now() + timeout / 2;
   while (replies_.matched() < commands_.matched() && std::chrono::steady_clock::now() < matched_by)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   if (!sent_before_) std::this_thread::sleep_for(std::chrono::milliseconds(200));
