@@ -5,6 +5,8 @@
 // toggle them back on ("ki toggle"). The service carries each action out and reports what it saw.
 #include <cstdint>
 
+#include "common/control/controller.hpp"
+
 namespace mf::control {
 
 enum class StartupAction : uint8_t {
@@ -34,6 +36,12 @@ struct StartupTimeouts {
   double lift_off_s = 5;
   double steady_s = 0.3;  // levitating this long before the integrators come on
 };
+
+// "Up and steady" for the sequence: active, z within 0.5 mm and x, y within 2 mm of the reference.
+inline bool steady_levitation(const ControllerOutputs& out) {
+  return out.state == ControllerState::kActive && out.error[kZ] < 0.0005 && out.error[kZ] > -0.0005 &&
+         out.error[kX] < 0.002 && out.error[kX] > -0.002 && out.error[kY] < 0.002 && out.error[kY] > -0.002;
+}
 
 class StartupSequence {
  public:

@@ -10,7 +10,7 @@ namespace mf::drive {
 struct SupplyParams {
   double voltage_v = 80;
   double current_limit_a = 30;
-  double trip_after_s = 0.001;  // over the limit this long: cut out
+  double trip_after_s = 0.01;  // over the limit this long: cut out
 };
 
 class SupplyModel {
@@ -28,7 +28,7 @@ class SupplyModel {
   double over_s_ = 0;
 };
 
-// The supply current one section draws: sum over its coils of max(0, V I) / V_bus.
+// The supply current one section draws: its coils' net power, max(0, sum V I), over V_bus.
 double section_supply_current_a(const DriveFeedback* feedback, int drives, double bus_voltage_v, double ticks_per_a);
 
 }  // namespace mf::drive

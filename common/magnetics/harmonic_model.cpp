@@ -25,6 +25,20 @@ double EdgeSeries::operator()(double u, double cz, double u0, double u_end) cons
   return f;
 }
 
+namespace {
+
+constexpr double kBlendM = 0.006;
+
+// 0 up to U0, smoothstep to 1 at U0 + kBlendM.
+double edge_weight(double u, double u0) {
+  if (u <= u0) return 0.0;
+  if (u >= u0 + kBlendM) return 1.0;
+  const double t = (u - u0) / kBlendM;
+  return t * t * (3 - 2 * t);
+}
+
+}  // namespace
+
 Wrench HarmonicModel::wrench(double cx, double cy, double cz) const {
   const double u0 = c_.center_half_width_m, u1 = c_.edge_end_m;
   const double ax = std::abs(cx), ay = std::abs(cy);
@@ -33,14 +47,18 @@ Wrench HarmonicModel::wrench(double cx, double cy, double cz) const {
   const double ex = M_PI * cx / c_.pole_pitch_m, ey = M_PI * cy / c_.pole_pitch_m;
   const double kx = c_.kx_sign * std::exp(c_.kx(cz)), ky = c_.ky_sign * std::exp(c_.ky(cz)),
                kz = c_.kz_sign * std::exp(c_.kz(cz));
-  const bool edge_x = ax > u0, edge_y = ay > u0;
+  // Region weights: 0 in the centre, rising smoothly to 1 over the first kBlendM of an edge region. The regions'
+  // fits do not meet exactly at U0, and a coil sitting on the boundary (the prototype's do, at every position
+  // symmetric to the grid) would otherwise flip the model between them at every micrometre of motion.
+  const double bx = edge_weight(ax, u0), by = edge_weight(ay, u0);
+  auto mix = [](double centre, double edge, double b) { return centre + b * (edge - centre); };
   // Profiles along x and along y of each force component (eq. 2.8 in the centre, f1..f3 beyond U0).
-  const double fx_x = edge_x ? c_.f2(ax, cz, u0, u1) : std::cos(ex);
-  const double fx_y = edge_y ? sy * c_.f1(ay, cz, u0, u1) : std::sin(ey);
-  const double fy_x = edge_x ? sx * c_.f1(ax, cz, u0, u1) : std::sin(ex);
-  const double fy_y = edge_y ? c_.f2(ay, cz, u0, u1) : std::cos(ey);
-  const double fz_x = edge_x ? sx * c_.f3(ax, cz, u0, u1) : std::sin(ex);
-  const double fz_y = edge_y ? sy * c_.f3(ay, cz, u0, u1) : std::sin(ey);
+  const double fx_x = mix(std::cos(ex), bx > 0 ? c_.f2(ax, cz, u0, u1) : 0.0, bx);
+  const double fx_y = mix(std::sin(ey), by > 0 ? sy * c_.f1(ay, cz, u0, u1) : 0.0, by);
+  const double fy_x = mix(std::sin(ex), bx > 0 ? sx * c_.f1(ax, cz, u0, u1) : 0.0, bx);
+  const double fy_y = mix(std::cos(ey), by > 0 ? c_.f2(ay, cz, u0, u1) : 0.0, by);
+  const double fz_x = mix(std::sin(ex), bx > 0 ? sx * c_.f3(ax, cz, u0, u1) : 0.0, bx);
+  const double fz_y = mix(std::sin(ey), by > 0 ? sy * c_.f3(ay, cz, u0, u1) : 0.0, by);
   const double fx = kx * fx_x * fx_y, fy = ky * fy_x * fy_y, fz = kz * fz_x * fz_y;
 
   // eq. 2.9 with the effective arms.
@@ -50,19 +68,22 @@ Wrench HarmonicModel::wrench(double cx, double cy, double cz) const {
   double tx = ry1 * fz - rz1 * fy;
   double ty = -rx1 * fz + rz2 * fx;
   double tz = rx2 * fy - ry2 * fx;
-  // Edge and corner torque series (t1..t3 on an edge of constant y; the swap gives the edge of constant x).
-  if (edge_y && !edge_x) {
-    tx += std::sin(ex) * c_.t1(ay, cz, u0, u1);
-    ty += std::cos(ex) * sy * c_.t2(ay, cz, u0, u1);
-    tz += std::cos(ex) * c_.t3(ay, cz, u0, u1);
-  } else if (edge_x && !edge_y) {
+  // Edge and corner torque series (t1..t3 on an edge of constant y; the swap gives the edge of constant x),
+  // weighted like the regions they belong to.
+  if (const double w = by * (1 - bx); w > 0) {
+    tx += w * std::sin(ex) * c_.t1(ay, cz, u0, u1);
+    ty += w * std::cos(ex) * sy * c_.t2(ay, cz, u0, u1);
+    tz += w * std::cos(ex) * c_.t3(ay, cz, u0, u1);
+  }
+  if (const double w = bx * (1 - by); w > 0) {
     // Swap x and y: T' = -(Ty, Tx, Tz) of the mirrored coil.
-    ty -= std::sin(ey) * c_.t1(ax, cz, u0, u1);
-    tx -= std::cos(ey) * sx * c_.t2(ax, cz, u0, u1);
-    tz -= std::cos(ey) * c_.t3(ax, cz, u0, u1);
-  } else if (edge_x && edge_y) {
+    ty -= w * std::sin(ey) * c_.t1(ax, cz, u0, u1);
+    tx -= w * std::cos(ey) * sx * c_.t2(ax, cz, u0, u1);
+    tz -= w * std::cos(ey) * c_.t3(ax, cz, u0, u1);
+  }
+  if (const double w = bx * by; w > 0) {
     // Tz is even in x and in y and changes sign under the swap: the antisymmetric pairing of t4 with f2.
-    tz += c_.t4(ax, cz, u0, u1) * c_.f2(ay, cz, u0, u1) - c_.f2(ax, cz, u0, u1) * c_.t4(ay, cz, u0, u1);
+    tz += w * (c_.t4(ax, cz, u0, u1) * c_.f2(ay, cz, u0, u1) - c_.f2(ax, cz, u0, u1) * c_.t4(ay, cz, u0, u1));
   }
   Wrench w;
   w << fx, fy, fz, tx, ty, tz;

@@ -13,6 +13,8 @@
 //    Fx = Kx cos(ex) f1(|cy|) sgn(cy), Fy = Ky sin(ex) f2(|cy|), Fz = Kz sin(ex) f3(|cy|) sgn(cy);
 //    the edges of constant x follow by the swap.
 //  - Corners: superposition of the two edges' profiles: Fx = Kx f2(|cx|) f1(|cy|) sgn(cy), and so on.
+//  - Between regions the model is made continuous: over the first 6 mm of an edge region the centre's profile
+//    blends into the edge's (smoothstep), so a coil on a boundary does not flip the model from one fit to the other.
 //  - Torque, eq. 2.9, with effective torque arms fitted to the data: rx = cx + dx, ry = cy + dy,
 //    rz1 and rz2 = cz - z_com + d(cz); on edges and corners four more series t1..t4 add the torque that the arms
 //    cannot (t1 to Tx, t2 to Ty, t3 to Tz on an edge of constant y; t4 to Tz in a corner, paired with f2

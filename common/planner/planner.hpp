@@ -51,6 +51,9 @@ struct Verdict {
   std::string reason;  // why refused, or what will happen
 };
 
+// A measured pose older than this is no measurement for ILC: the planner's inputs say no pose.
+inline constexpr int64_t kPoseFreshNs = 20'000'000;
+
 struct PlannerInputs {
   bool pose_valid = false;             // a fresh measured pose this step
   Vector6 measured = Vector6::Zero();  // the measured pose, for ILC

@@ -5,8 +5,9 @@
 
 namespace mf::plant {
 
-CameraModel::CameraModel(const CameraModelSettings& s) : s_(s), rng_(s.seed), period_s_(1.0 / s.frame_rate_hz) {
-  next_capture_s_ = period_s_;
+CameraModel::CameraModel(const CameraModelSettings& s)
+    : s_(s), rng_(s.seed), period_s_(1.0 / (s.frame_rate_hz * (1 + s.clock_error_ppm * 1e-6))) {
+  next_capture_s_ = period_s_ + s.capture_phase_s;
 }
 
 void CameraModel::observe(double t, const Eigen::Matrix<double, 6, 1>& truth) {

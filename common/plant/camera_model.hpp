@@ -12,11 +12,13 @@ namespace mf::plant {
 
 struct CameraModelSettings {
   double frame_rate_hz = 1000;
-  double processing_delay_s = 0.004;
+  double processing_delay_s = 0.0062;
   double period_jitter = 0.02;        // std of the delivery time, fraction of a period
   double late_frame_probability = 0.01;
   double late_frame_fraction = 0.7;   // how late, fraction of a period
   double occlusion_probability = 0;
+  double capture_phase_s = 0.0005;   // first capture this long after the first period
+  double clock_error_ppm = 20;       // the camera's clock runs fast by this much
   Eigen::Matrix<double, 6, 1> noise_sigma = Eigen::Matrix<double, 6, 1>::Zero();  // m and rad
   uint64_t seed = 1;
 };

@@ -79,4 +79,29 @@ std::unique_ptr<Plant> make_plant(const mf::config::Installation& inst, const Pl
   return plant;
 }
 
+CameraModelSettings camera_model_settings(const mf::config::Installation& inst) {
+  const auto& c = inst.sensors().camera();
+  CameraModelSettings s;
+  s.frame_rate_hz = c.frame_rate_hz();
+  s.processing_delay_s = c.processing_delay_s();
+  s.period_jitter = c.period_jitter();
+  s.late_frame_probability = c.late_frame_probability();
+  s.late_frame_fraction = c.late_frame_fraction();
+  s.occlusion_probability = c.occlusion_probability();
+  s.capture_phase_s = c.capture_phase_s();
+  s.clock_error_ppm = c.clock_error_ppm();
+  const auto& n = c.noise();
+  s.noise_sigma << n.x_m(), n.y_m(), n.z_m(), n.alpha_rad(), n.beta_rad(), n.gamma_rad();
+  s.seed = inst.simulation().seed() * 7919 + 1;
+  return s;
+}
+
+LaserModelSettings laser_model_settings(const mf::config::Installation& inst) {
+  LaserModelSettings s;
+  s.frame_rate_hz = inst.sensors().laser().frame_rate_hz();
+  s.delay_s = inst.sensors().laser().processing_delay_s();
+  s.seed = inst.simulation().seed() * 104729 + 3;
+  return s;
+}
+
 }  // namespace mf::plant

@@ -6,6 +6,8 @@
 
 #include "common/config/magfloor_config.pb.h"
 #include "common/magnetics/magnet_array.hpp"
+#include "common/plant/camera_model.hpp"
+#include "common/plant/laser_model.hpp"
 #include "common/plant/plant.hpp"
 #include "common/stator/coil_map.hpp"
 
@@ -25,6 +27,10 @@ PlantSettings plant_settings(const mf::config::Installation& inst, int mover_ind
 // The stator as it truly is: the installation's map with each coil moved by the seeded tolerance.
 mf::stator::CoilMap true_coil_map(const mf::config::Installation& inst, uint64_t seed);
 PlantParts plant_parts(const mf::config::Installation& inst, const PlantModels& models, uint64_t seed);
+
+// The camera system (§5.1, Table 5.3) and the laser rig's timing (§5.2), seeded from simulation.seed.
+CameraModelSettings camera_model_settings(const mf::config::Installation& inst);
+LaserModelSettings laser_model_settings(const mf::config::Installation& inst);
 
 std::unique_ptr<Plant> make_plant(const mf::config::Installation& inst, const PlantModels& models, uint64_t seed,
                                   int mover_index = 0);

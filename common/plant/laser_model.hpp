@@ -14,7 +14,7 @@ namespace mf::plant {
 
 struct LaserModelSettings {
   double frame_rate_hz = 500;
-  double delay_s = 0.002;  // averaging and Ethernet/IP
+  double delay_s = 0.004;  // averaging and Ethernet/IP (laser_system.processing_delay_s)
   uint64_t seed = 2;
 };
 

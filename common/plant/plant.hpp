@@ -66,6 +66,7 @@ class Plant {
   const RigidBody& body() const { return body_; }
   RigidBody& body() { return body_; }
   const PlantSettings& settings() const { return s_; }
+  double coil_current_a(int coil) const { return current_a_[coil]; }
   int coil_count() const { return static_cast<int>(parts_.true_coil_positions.size()); }
   const PlantParts& parts() const { return parts_; }
   // The ground-truth wrench (mover axes, about the centre of mass) of the present currents at the present pose.

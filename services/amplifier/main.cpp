@@ -17,8 +17,7 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/drive/sim_backend.hpp"
-#include "common/drive/supply.hpp"
+#include "common/drive/from_config.hpp"
 #include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/scheduling.hpp"
 #include "common/realtime/triple_buffer.hpp"
@@ -30,55 +29,7 @@ namespace md = mf::drive;
 
 namespace {
 
-struct SectionSetup {
-  md::SectionConfig section;
-  md::SimBackendParams backend;
-  md::SupplyParams supply;
-  int partner = -1;  // another section on the same supply (the MagFloor: two a supply), -1 if none
-};
-
-// Throws std::runtime_error if the section is not in the installation.
-SectionSetup setup_for(const mf::config::Installation& inst, int section_id) {
-  const mf::config::Section* sec = nullptr;
-  for (const auto& s : inst.stator().sections())
-    if (static_cast<int>(s.id()) == section_id) sec = &s;
-  if (!sec) throw std::runtime_error(fmt::format("section {} is not in installation {}", section_id, inst.name()));
-  const auto& a = inst.amplifier();
-  SectionSetup s;
-  s.section.section_id = section_id;
-  s.section.coil_count = static_cast<int>(sec->rows() * sec->cols());
-  s.section.ticks_per_a = a.ticks_per_a();
-  s.section.target_limit_a = a.target_limit_a();
-  s.section.failsafe_ramp_s = a.failsafe_ramp_s();
-  s.section.target_deadline_s = a.target_deadline_s();
-  s.section.cycle_s = 1.0 / a.ethercat_rate_hz();
-  s.backend.drives = s.section.drive_count();
-  s.backend.ticks_per_a = a.ticks_per_a();
-  s.backend.calibration_tolerance = a.calibration_tolerance();
-  s.backend.cycle_s = s.section.cycle_s;
-  s.backend.seed = inst.simulation().seed() * 1000 + static_cast<uint64_t>(section_id);
-  s.backend.loop.kp_v_per_a = a.pi_kp_v_per_a();
-  s.backend.loop.ki_v_per_a_s = a.pi_ki_v_per_a_s();
-  s.backend.loop.period_s = 1.0 / a.pi_rate_hz();
-  s.backend.loop.voltage_limit_v = a.output_voltage_limit_v();
-  s.backend.loop.fuse_a = a.fuse_current_a();
-  s.backend.loop.resistance_ohm = inst.stator().coil().resistance_ohm();
-  s.backend.loop.inductance_h = inst.stator().coil().inductance_h();
-  for (const auto& ps : inst.stator().power_supplies())
-    if (ps.id() == sec->power_supply()) s.supply = {ps.voltage_v(), ps.current_limit_a(), 0.001};
-  for (const auto& other : inst.stator().sections())
-    if (other.id() != sec->id() && other.power_supply() == sec->power_supply()) s.partner = static_cast<int>(other.id());
-  return s;
-}
-
-md::InjectedFault parse_fault(const std::string& name) {
-  if (name == "open-output1") return md::InjectedFault::kOpenOutput1;
-  if (name == "open-output2") return md::InjectedFault::kOpenOutput2;
-  if (name == "swapped-outputs") return md::InjectedFault::kSwappedOutputs;
-  if (name == "never-enables") return md::InjectedFault::kNeverEnables;
-  if (name == "lost-communication") return md::InjectedFault::kLostCommunication;
-  return md::InjectedFault::kNone;
-}
+using md::SectionSetup;
 
 class AmplifierService {
  public:
@@ -176,7 +127,7 @@ class AmplifierService {
         const auto text = c.text().to_string();
         const auto space = text.find(' ');
         const int drive = std::atoi(text.c_str());
-        const auto fault = space == std::string::npos ? md::InjectedFault::kNone : parse_fault(text.substr(space + 1));
+        const auto fault = space == std::string::npos ? md::InjectedFault::kNone : md::parse_injected_fault(text.substr(space + 1));
         if (fault == md::InjectedFault::kNone || drive < 0 || drive >= setup_.section.drive_count())
           return {false, "sim fault: DRIVE open-output1|open-output2|swapped-outputs|never-enables|lost-communication"};
         std::lock_guard lock(inject_mutex_);
@@ -345,7 +296,7 @@ int main(int argc, char** argv) {
       [&](mf::service::Runtime& rt) {
         SectionSetup setup;
         try {
-          setup = setup_for(rt.installation(), section);
+          setup = md::section_setup(rt.installation(), section);
         } catch (const std::exception& e) {
           spdlog::error("{}", e.what());
           return 2;

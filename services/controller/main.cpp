@@ -287,8 +287,7 @@ class ControllerService {
   void publish_observations(const mc::ControllerOutputs& out) {
     state_ = static_cast<int>(out.state);
     pose_and_reference_ = have_pose_ && have_reference_;
-    levitating_ = out.state == mc::ControllerState::kActive && std::abs(out.error[mc::kZ]) < 0.0005 &&
-                  std::abs(out.error[mc::kX]) < 0.002 && std::abs(out.error[mc::kY]) < 0.002;
+    levitating_ = mc::steady_levitation(out);
     if (out.shutoff_now) {
       shutoff_reason_ = static_cast<int>(out.shutoff);
       shutoff_section_ = out.shutoff_section;

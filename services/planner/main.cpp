@@ -32,7 +32,6 @@ namespace mp = mf::planner;
 
 namespace {
 
-constexpr int64_t kPoseFreshNs = 20'000'000;  // a pose older than this is no measurement for ILC
 
 // A request the 1 kHz thread carries out on the core; the command thread waits for its verdict.
 // Its storage is made and freed by the command thread: the 1 kHz thread only swaps buffers with the core.
@@ -229,7 +228,7 @@ class PlannerService {
         mf::translate::pose_input(pose, in);
         if (in.pose_valid) last_pose_ns = now;
       }
-      in.pose_valid = now - last_pose_ns < kPoseFreshNs;
+      in.pose_valid = now - last_pose_ns < mp::kPoseFreshNs;
       const auto& out = core_.update(in);
       mf::translate::to_reference(out, now, msg);
       reference_.write(msg);

@@ -9,7 +9,7 @@
 #include "common/dds/listeners.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/sensing/laser_calibration.hpp"
+#include "common/sensing/fusion_config.hpp"
 #include "common/realtime/scheduling.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/sensing.hpp"
@@ -18,29 +18,13 @@
 
 namespace {
 
-mf::sensing::FusionSettings fusion_settings(const mf::config::Installation& inst) {
-  mf::sensing::FusionSettings s;
-  const auto& sensors = inst.sensors();
-  s.has_camera = sensors.has_camera();
-  s.has_laser = sensors.has_laser();
-  s.stale_frames = static_cast<int>(inst.controller().safety().stale_frames());
-  if (s.has_camera) s.camera_period_s = 1.0 / sensors.camera().frame_rate_hz();
-  if (s.has_laser) {
-    s.laser_period_s = 1.0 / sensors.laser().frame_rate_hz();
-    s.rig = mf::sensing::laser_rig(sensors.laser());
-    if (!sensors.laser().calibration_file().empty()) {
-      mf::sensing::apply_calibration(mf::sensing::load_calibration(sensors.laser().calibration_file()), s.rig);
-      spdlog::info("pose-fusion: laser frame pose from {}", sensors.laser().calibration_file());
-    }
-  }
-  return s;
-}
-
 int run(mf::service::Runtime& rt) {
   const auto& inst = rt.installation();
   const uint16_t mover = static_cast<uint16_t>(inst.movers(0).id());
   mf::sensing::PoseFusion fusion;
-  fusion.configure(fusion_settings(inst));
+  fusion.configure(mf::sensing::fusion_settings(inst));
+  if (inst.sensors().has_laser() && !inst.sensors().laser().calibration_file().empty())
+    spdlog::info("pose-fusion: laser frame pose from {}", inst.sensors().laser().calibration_file());
   std::optional<mf::dds::Reader<mf::msg::CameraFramePubSubType>> camera;
   std::optional<mf::dds::Reader<mf::msg::LaserFramePubSubType>> laser;
   if (inst.sensors().has_camera()) camera.emplace(rt.participant(), mf::dds::kCameraTopic, &rt.events());

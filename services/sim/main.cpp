@@ -28,21 +28,6 @@
 
 namespace {
 
-mf::plant::CameraModelSettings camera_settings(const mf::config::Installation& inst) {
-  const auto& c = inst.sensors().camera();
-  mf::plant::CameraModelSettings s;
-  s.frame_rate_hz = c.frame_rate_hz();
-  s.processing_delay_s = c.processing_delay_s();
-  s.period_jitter = c.period_jitter();
-  s.late_frame_probability = c.late_frame_probability();
-  s.late_frame_fraction = c.late_frame_fraction();
-  s.occlusion_probability = c.occlusion_probability();
-  const auto& n = c.noise();
-  s.noise_sigma << n.x_m(), n.y_m(), n.z_m(), n.alpha_rad(), n.beta_rad(), n.gamma_rad();
-  s.seed = inst.simulation().seed() * 7919 + 1;
-  return s;
-}
-
 class SimService {
  public:
   SimService(mf::service::Runtime& rt, std::shared_ptr<const mf::plant::PlantModels> models)
@@ -54,14 +39,11 @@ class SimService {
         truth_(rt.participant(), mf::dds::kSimTruthTopic, &rt.events()) {
     const auto& sensors = inst_.sensors();
     if (sensors.has_camera()) {
-      camera_.emplace(camera_settings(inst_));
+      camera_.emplace(mf::plant::camera_model_settings(inst_));
       camera_socket_.emplace(mf::net::UdpSocket::connect(sensors.camera().send_to(), static_cast<uint16_t>(sensors.camera().port())));
     }
     if (sensors.has_laser()) {
-      mf::plant::LaserModelSettings ls;
-      ls.frame_rate_hz = sensors.laser().frame_rate_hz();
-      ls.seed = inst_.simulation().seed() * 104729 + 3;
-      laser_.emplace(mf::sensing::laser_rig(sensors.laser()), ls);
+      laser_.emplace(mf::sensing::laser_rig(sensors.laser()), mf::plant::laser_model_settings(inst_));
       laser_socket_.emplace(mf::net::UdpSocket::connect(sensors.laser().send_to(), static_cast<uint16_t>(sensors.laser().port())));
     }
   }

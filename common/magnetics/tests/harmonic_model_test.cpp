@@ -66,6 +66,23 @@ TEST(HarmonicModel, KeepsTheMirrorSymmetriesOfTheArray) {
   }
 }
 
+// A coil on the boundary between the centre and an edge region (the prototype's sit there whenever the mover is
+// at a position symmetric to the grid): the model must not jump as it crosses by a micrometre.
+TEST(HarmonicModel, IsContinuousAcrossRegionBoundaries) {
+  const auto m = committed();
+  const double u0 = m.coefficients().center_half_width_m;
+  for (const double cz : {-0.003, -0.0045, -0.006}) {
+    for (const double other : {0.0, 0.0381, u0, 0.19}) {
+      for (const double boundary : {u0, u0 + 0.006}) {
+        const Wrench a = m.wrench(boundary - 1e-7, other, cz), b = m.wrench(boundary + 1e-7, other, cz);
+        const Wrench c = m.wrench(other, boundary - 1e-7, cz), d = m.wrench(other, boundary + 1e-7, cz);
+        EXPECT_LT((a - b).norm(), 1e-4 * (1 + a.norm())) << "x across " << boundary << " at y " << other << " cz " << cz;
+        EXPECT_LT((c - d).norm(), 1e-4 * (1 + c.norm())) << "y across " << boundary << " at x " << other << " cz " << cz;
+      }
+    }
+  }
+}
+
 TEST(HarmonicModel, CentreFollowsEquation28) {
   const HarmonicModel m = committed();
   const auto& c = m.coefficients();

@@ -17,6 +17,8 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 TEST(CameraModel, AOneKilohertzReaderSeesADuplicateThenASkipAtTheConfiguredRate) {
   CameraModelSettings s;
   s.late_frame_probability = 0.01;
+  s.clock_error_ppm = 0;  // the camera's clock kept on the reader's: only the late frames shift the phase
+  s.capture_phase_s = 0;
   CameraModel cam(s);
   // The controller reads the newest frame at mid-period, like the PLC of Fig. 4.3.
   const int cycles = 100000;
@@ -78,7 +80,7 @@ TEST(CameraModel, NoiseAndDelayAreAsConfigured) {
   ASSERT_GT(n, 19000);
   const Vector6 sigma = (sum2 / n - (sum / n).cwiseProduct(sum / n)).cwiseSqrt();
   for (int a = 0; a < 6; ++a) EXPECT_NEAR(sigma[a] / s.noise_sigma[a], 1.0, 0.05) << a;
-  EXPECT_NEAR(delay / n, 0.004 + 0.01 * 0.7e-3, 1e-4);
+  EXPECT_NEAR(delay / n, s.processing_delay_s + 0.01 * 0.7e-3, 1e-4);
 }
 
 TEST(CameraModel, OcclusionSendsViconsZeroObject) {

@@ -1,0 +1,4 @@
+magfloor_library(magfloor_harness SOURCES closed_loop.cpp
+  DEPS magfloor_translate magfloor_plant magfloor_control magfloor_drive magfloor_sensing magfloor_planner magfloor_config)
+magfloor_gtest(harness_test SOURCES tests/closed_loop_test.cpp DEPS magfloor_harness magfloor_config TIMEOUT 300)
+set_tests_properties(harness_test PROPERTIES FIXTURES_REQUIRED magnetics_table)

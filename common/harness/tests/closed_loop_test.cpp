@@ -1,0 +1,76 @@
+// The in-process loop: it levitates and holds like the services do, follows the planner, and is deterministic.
+#include <gtest/gtest.h>
+
+#include "common/config/loader.hpp"
+#include "common/harness/closed_loop.hpp"
+
+namespace {
+
+using mf::harness::ClosedLoop;
+
+mf::config::Installation installation(const std::string& name) {
+  return mf::config::load_installation_file(std::string(MAGFLOOR_SOURCE_ROOT) + "/deploy/config/" + name + ".textproto");
+}
+
+const mf::magnetics::HarmonicModel& model() {
+  static const auto m = mf::magnetics::HarmonicModel::load(mf::magnetics::default_harmonic_model_path());
+  return m;
+}
+
+std::shared_ptr<const mf::plant::PlantModels> models(const mf::config::Installation& inst) {
+  return mf::plant::load_plant_models(inst);
+}
+
+TEST(ClosedLoop, LiftsOffHoldsAndReachesAGoal) {
+  const auto inst = installation("prototype64-camera");
+  ClosedLoop loop(inst, models(inst), model());
+  EXPECT_TRUE(loop.plant().truth().resting);
+  ASSERT_EQ(loop.start_up(), "");
+  EXPECT_FALSE(loop.plant().truth().resting);
+  loop.run_for(1.0);
+  loop.clear_samples();
+  loop.run_for(1.0);
+  double worst_xy = 0, worst_z = 0;
+  for (const auto& s : loop.samples()) {
+    worst_xy = std::max({worst_xy, std::abs(s.truth[0] - s.reference[0]), std::abs(s.truth[1] - s.reference[1])});
+    worst_z = std::max(worst_z, std::abs(s.measured[2] - s.reference_used[2]));
+  }
+  EXPECT_LT(worst_xy, 0.00005);
+  EXPECT_LT(worst_z, 0.00005);
+  Eigen::Matrix<double, 6, 1> goal = loop.planner().output().position;
+  goal[0] += 0.02;
+  ASSERT_TRUE(loop.planner().goal(goal, {true, false, false, false, false, false}).accepted);
+  loop.run_for(1.5);
+  EXPECT_NEAR(loop.plant().truth().pose[0], 0.02, 0.0002);
+  EXPECT_EQ(loop.controller().output().state, mf::control::ControllerState::kActive);
+}
+
+TEST(ClosedLoop, SameSeedSameRunOtherSeedOtherNoise) {
+  const auto inst = installation("prototype64-camera");
+  const auto m = models(inst);
+  auto run = [&](uint64_t seed) {
+    mf::harness::ClosedLoopOptions o;
+    o.seed = seed;
+    o.run_self_test = false;
+    ClosedLoop loop(inst, m, model(), o);
+    EXPECT_EQ(loop.start_up(), "");
+    loop.run_for(0.3);
+    return loop.samples();
+  };
+  const auto a = run(3), b = run(3), c = run(4);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].truth, b[i].truth) << "sample " << i;
+  EXPECT_NE(a.back().measured, c.back().measured);
+}
+
+TEST(ClosedLoop, LevitatesWithTheLasers) {
+  const auto inst = installation("prototype64-laser");
+  mf::harness::ClosedLoopOptions o;
+  o.run_self_test = false;
+  ClosedLoop loop(inst, models(inst), model(), o);
+  ASSERT_EQ(loop.start_up(), "");
+  loop.run_for(0.5);
+  EXPECT_NEAR(loop.plant().truth().pose[2], inst.controller().levitation_height_m(), 0.0002);
+}
+
+}  // namespace
