@@ -103,7 +103,8 @@ void ilc(Lab& lab) {
   for (const bool is_circle : {false, true}) {
     const std::string what = is_circle ? "circle" : "xramp";
     auto& loop = lab.levitate(true);
-    const double travel = lab.installation().stator().travel_limit_x_m();
+    // 0.1 mm inside the travel limit: the learned trajectory is checked point by point against it, rounding included.
+    const double travel = lab.installation().stator().travel_limit_x_m() - 1e-4;
     lab.goal_xy(-(is_circle ? radius : travel), 0);
     if (!lab.run_until_idle(30, 0.5)) throw std::runtime_error("on the way to the start: " + lab.failure());
     const auto start = loop.planner().output().position;

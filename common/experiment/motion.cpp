@@ -61,12 +61,16 @@ Motion run_motion(Lab& lab, bool estimator, double x0, double y0, Body body) {
   lab.goal_xy(x0, y0);
   if (!lab.run_until_idle(30, 0.5)) {
     m.failure = "on the way to the start: " + lab.failure();
+    lab.keep_run("failed-" + std::to_string(lab.loop().samples().size()));
     return m;
   }
   m.first = loop.samples().size();
   m.completed = body();
   m.last = loop.samples().size();
-  if (!m.completed) m.failure = lab.failure();
+  if (!m.completed) {
+    m.failure = lab.failure();
+    lab.keep_run("failed-" + std::to_string(m.last));
+  }
   return m;
 }
 
@@ -216,55 +220,51 @@ void yaw_spin(Lab& lab) {
   lab.note("yaw there and back at 75 deg/s from the installation's start position (§6.4).");
 }
 
-void circle(Lab& lab) {
-  const bool floor = lab.is("magfloor-camera");
-  const double radius = floor ? 0.497 : 0.120;  // 994 mm and 240 mm diameters
-  const std::vector<double> speeds = floor ? std::vector<double>{0.1, 0.3, 0.5} : std::vector<double>{0.1, 0.2, 0.3};
-  const std::vector<double> thesis = floor ? std::vector<double>{0.166, 0.311, 0.767} : std::vector<double>{0.359, 0.878, 1.286};
+namespace {
+
+// Three loops of a shape per speed at 2500 mm/s^2, from its start at (-r_x, 0); the mean x-y error over the middle
+// loop (the second third of the shape's time) per speed. Returns the runs' labels.
+std::vector<std::string> loops_at_speeds(Lab& lab, ShapeRequest::Kind kind, double rx, double ry,
+                                         const std::vector<double>& speeds, const std::vector<double>& thesis,
+                                         const std::string& label) {
   std::vector<std::string> runs;
   for (size_t k = 0; k < speeds.size(); ++k) {
-    lab.progress(fmt::format("circle at {:.0f} mm/s", speeds[k] * 1e3));
+    lab.progress(fmt::format("{} at {:.0f} mm/s", label, speeds[k] * 1e3));
     ShapeRequest q;
-    q.kind = ShapeRequest::kCircle;
-    q.radius_x_m = q.radius_y_m = radius;
+    q.kind = kind;
+    q.radius_x_m = rx;
+    q.radius_y_m = ry;
     q.speed_m_per_s = speeds[k];
     q.acceleration_m_per_s2 = 2.5;
     q.loops = 3;
-    const Motion m = shape(lab, false, -radius, 0, q);
+    const Motion m = shape(lab, false, -rx, 0, q);
     const auto& s = lab.loop().samples();
     completed(lab, m, speed_suffix(speeds[k]));
-    // The middle of three loops: the second third of the shape's time.
     const size_t n = m.last - m.first;
     lab.metric("mae_xy_mm" + speed_suffix(speeds[k]), mm(mean_abs_xy(s, m.first + n / 3, m.first + 2 * n / 3)), thesis[k]);
-    runs.push_back(fmt::format("circle-{:.0f}mm_s", speeds[k] * 1e3));
+    runs.push_back(fmt::format("{}-{:.0f}mm_s", label, speeds[k] * 1e3));
     lab.keep_run(runs.back());
   }
+  return runs;
+}
+
+}  // namespace
+
+void circle(Lab& lab) {
+  const bool floor = lab.is("magfloor-camera");
+  const double radius = floor ? 0.497 : 0.120;  // 994 mm and 240 mm diameters
+  const auto runs = loops_at_speeds(lab, ShapeRequest::kCircle, radius, radius,
+                                    floor ? std::vector<double>{0.1, 0.3, 0.5} : std::vector<double>{0.1, 0.2, 0.3},
+                                    floor ? std::vector<double>{0.166, 0.311, 0.767} : std::vector<double>{0.359, 0.878, 1.286},
+                                    "circle");
   lab.plot("circle_xy", "xy", runs, fmt::format("{:.0f} mm circles", mm(2 * radius)));
   lab.note("three loops per speed at 2500 mm/s^2; the metric is the mean x-y distance over the middle loop "
            "(§6.4, Fig. 6.19-6.20).");
 }
 
 void figure_eight(Lab& lab) {
-  const std::vector<double> speeds{0.1, 0.3, 0.5};
-  const std::vector<double> thesis{0.124, 0.191, 0.387};
-  std::vector<std::string> runs;
-  for (size_t k = 0; k < speeds.size(); ++k) {
-    lab.progress(fmt::format("figure-eight at {:.0f} mm/s", speeds[k] * 1e3));
-    ShapeRequest q;
-    q.kind = ShapeRequest::kFigureEight;
-    q.radius_x_m = 0.497;
-    q.radius_y_m = 0.2;
-    q.speed_m_per_s = speeds[k];
-    q.acceleration_m_per_s2 = 2.5;
-    q.loops = 3;
-    const Motion m = shape(lab, false, -q.radius_x_m, 0, q);
-    const auto& s = lab.loop().samples();
-    completed(lab, m, speed_suffix(speeds[k]));
-    const size_t n = m.last - m.first;
-    lab.metric("mae_xy_mm" + speed_suffix(speeds[k]), mm(mean_abs_xy(s, m.first + n / 3, m.first + 2 * n / 3)), thesis[k]);
-    runs.push_back(fmt::format("eight-{:.0f}mm_s", speeds[k] * 1e3));
-    lab.keep_run(runs.back());
-  }
+  const auto runs = loops_at_speeds(lab, ShapeRequest::kFigureEight, 0.497, 0.2, {0.1, 0.3, 0.5}, {0.124, 0.191, 0.387},
+                                    "eight");
   lab.plot("figure_eight_xy", "xy", runs, "figure-eights");
   lab.note("the thesis gives no size for Fig. 6.21: r_x = 497 mm (the circle's) and r_y = 200 mm (r_x > 2 r_y, "
            "Appendix A.2); three loops, the middle one measured.");

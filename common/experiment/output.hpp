@@ -16,6 +16,8 @@ struct ReportEntry {
   std::filesystem::path dir;      // relative to the report
   double wall_s = 0;
 };
-void write_report(const std::filesystem::path& file, const std::vector<ReportEntry>& entries, double total_wall_s);
+// `preamble`: hand-written Markdown (how to read it, what was calibrated, what differs) placed before the tables.
+void write_report(const std::filesystem::path& file, const std::vector<ReportEntry>& entries, double total_wall_s,
+                  const std::string& preamble = "");
 
 }  // namespace mf::experiment

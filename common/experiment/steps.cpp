@@ -76,6 +76,7 @@ void latency(Lab& lab) {
   lab.set("planner.max_step_m", 0.01);  // the steps are steps, not ramps
   const bool laser = lab.is("prototype64-laser");
   const double thesis[3] = {laser ? 6.1 : 7.1, laser ? 6.5 : 7.4, laser ? 6.8 : 8.2};
+  const double thesis_change[3] = {1.1, 4.2, 8.0};
   auto& loop = lab.levitate();
   const double kp = loop.controller().settings().gains.kp[0];
   const double x0 = loop.planner().output().position[0];
@@ -85,7 +86,7 @@ void latency(Lab& lab) {
     loop.clear_samples();
     // Three steps up, each from 2 s at rest (the down step between them is not timed: the mover must be still
     // when the step comes, as the threshold is 1/80 of the step); the median is reported.
-    std::vector<double> measured_ms, true_ms;
+    std::vector<double> measured_ms, true_ms, change_a(3);
     for (int n = 0; n < 3; ++n) {
       lab.hold(2.0);
       const auto& s = loop.samples();
@@ -95,8 +96,12 @@ void latency(Lab& lab) {
         level += s[i].measured[0] / 100;
         level_true += s[i].truth[0] / 100;
       }
+      const mf::control::CurrentVector before = loop.controller().output().allocation.current_a;
       lab.goal(0, x0 + sizes[k]);
-      lab.hold(0.5);
+      lab.hold(0.002);  // the step's first cycles: the P effort alone, the mover not yet moved
+      const auto& after = loop.controller().output().allocation;
+      change_a[n] = (after.current_a - before).head(loop.controller().output().active.count).cwiseAbs().maxCoeff();
+      lab.hold(0.498);
       measured_ms.push_back(1e3 * latency_s(s, at, s.size(), measured(0), level, sizes[k], kp, lab.mass_kg()));
       true_ms.push_back(1e3 * latency_s(s, at, s.size(), truth(0), level_true, sizes[k], kp, lab.mass_kg()));
       lab.goal(0, x0);
@@ -105,6 +110,8 @@ void latency(Lab& lab) {
     lab.progress(fmt::format("  {:.0f} mm: {:.2f} {:.2f} {:.2f} ms", sizes[k] * 1e3, measured_ms[0], measured_ms[1], measured_ms[2]));
     lab.metric(fmt::format("latency_{:.0f}mm_ms", sizes[k] * 1e3), median(measured_ms), thesis[k]);
     lab.metric(fmt::format("true_latency_{:.0f}mm_ms", sizes[k] * 1e3), median(true_ms));
+    // §6.2: "about a 1.1 A, 4.2 A and 8.0 A change in the current of some coils".
+    lab.metric(fmt::format("current_change_{:.0f}mm_a", sizes[k] * 1e3), median(change_a), thesis_change[k]);
     lab.keep_run(fmt::format("steps-{:.0f}mm", sizes[k] * 1e3));
   }
   lab.plot("latency_axes", "axes", {"steps-1mm", "steps-4mm", "steps-8mm"}, "1, 4 and 8 mm steps in x (§6.2)");
@@ -128,6 +135,12 @@ void step_test(Lab& lab, int axis, double size, const StepThesis& thesis) {
   if (axis < 3) lab.set("planner.max_step_m", std::max(0.002, 1.25 * size));
   else lab.set("planner.max_step_rad", 1.25 * size);
   auto& loop = lab.levitate(false, 1.5);
+  if (axis == 2 && lab.is("magfloor-camera")) {
+    // §6.3: on the MagFloor some steps were taken 0.5 mm lower (the same gap to its thinner cover sheet); a 7 mm
+    // gap over its highest coils would leave the model's cz range.
+    lab.goal(2, loop.planner().output().position[2] - 0.0005);
+    lab.hold(1.5);
+  }
   const double base = loop.planner().output().position[axis];
   double rise = 0, settle = 0, overshoot = 0;
   int settled = 0;

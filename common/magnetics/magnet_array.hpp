@@ -21,7 +21,7 @@ struct HalbachSpec {
   double cell_size_m = 0.0254;   // 1 in. cells: 330 mm across, pole pitch tau = 2 cells = 50.8 mm
   int cells_per_side = 13;
   double magnet_height_m = 0.010;
-  double remanence_t = 1.4;      // N50
+  double remanence_t = 0.95;     // effective (magnet_array.remanence_t in the schema: set from §6.2)
 };
 
 class MagnetArray {

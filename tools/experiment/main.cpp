@@ -5,6 +5,7 @@
 // Plots are drawn afterwards from DIR/plots.json by tools/experiment/plot.py (./magfloor experiment does both).
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -120,7 +121,9 @@ int main(int argc, char** argv) {
           entries.push_back({std::move(r), rel, seconds_since(t1)});
         }
       }
-      mx::write_report(root / "REPORT.md", entries, seconds_since(t0));
+      std::string preamble;
+      if (std::ifstream in("tools/experiment/report_preamble.md"); in) preamble.assign(std::istreambuf_iterator<char>(in), {});
+      mx::write_report(root / "REPORT.md", entries, seconds_since(t0), preamble);
       std::cerr << fmt::format("all: {} experiments in {:.0f} s, {} failed; {}\n", jobs.size(), seconds_since(t0), failures,
                                (root / "REPORT.md").string());
       return failures ? 1 : 0;

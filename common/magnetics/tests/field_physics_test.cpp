@@ -100,10 +100,11 @@ TEST_F(HalbachArray, BzUnderTheCentreAlternatesWithPeriodTwoTau) {
     const double b0 = array.field({x, 0.0254, -0.006}).z();
     const double b1 = array.field({x + tau, 0.0254, -0.006}).z();
     const double b2 = array.field({x + 2 * tau, 0.0254, -0.006}).z();
-    EXPECT_NEAR(b1, -b0, 0.02 * 0.45) << x;  // within 2 % of the peak: the centre is nearly periodic
-    EXPECT_NEAR(b2, b0, 0.02 * 0.45) << x;
+    EXPECT_NEAR(b1, -b0, 0.02 * 0.32 * spec.remanence_t) << x;  // within 2 % of the peak: the centre is nearly periodic
+    EXPECT_NEAR(b2, b0, 0.02 * 0.32 * spec.remanence_t) << x;
   }
-  EXPECT_GT(std::abs(array.field({0.0254, 0.0254, -0.006}).z()), 0.35);  // peak under a pole at a 6 mm gap
+  // Peak under a pole at a 6 mm gap: a quarter of the remanence (0.35 T for N50 magnets).
+  EXPECT_GT(std::abs(array.field({0.0254, 0.0254, -0.006}).z()), 0.25 * spec.remanence_t);
 }
 
 TEST_F(HalbachArray, MirrorSymmetries) {

@@ -1,0 +1,2 @@
+magfloor_gtest(experiment_subset_test SOURCES experiment_subset_test.cpp DEPS magfloor_experiment magfloor_config TIMEOUT 180)
+set_tests_properties(experiment_subset_test PROPERTIES FIXTURES_REQUIRED magnetics_table LABELS experiment)
