@@ -157,8 +157,12 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesAndLands) {
   ASSERT_FALSE(j["movers"].empty()) << j.dump();
   EXPECT_EQ(j["movers"][0]["controller"]["state"], "active") << j.dump();
 
-  // A goal from the command line: 10 mm along x.
-  const auto goal = ctl({"goal", "x=10mm"});
+  // A goal from the command line: 10 mm along x. A fresh magfloorctl discovers the stack from scratch, and on this
+  // 2-core host the stack's real-time threads can hold its discovery past the timeout: a goal is idempotent, so an
+  // unanswered one is sent again (twice at most); a refusal is not.
+  auto goal = ctl({"goal", "x=10mm"});
+  for (int retry = 0; retry < 2 && goal.exit_code != 0 && goal.output.find("answered") != std::string::npos; ++retry)
+    goal = ctl({"goal", "x=10mm"});
   ASSERT_EQ(goal.exit_code, 0) << goal.output;
   ASSERT_TRUE(wait_levitating(0.010, 0.0002, 5s)) << up_->output();
 
