@@ -31,18 +31,26 @@ struct MagFloorPlant {
   }
 };
 
+// Arg: the mover's speed along x in mm/s. As in the closed loop, the coils' currents change every fifth step (the
+// fieldbus's 2 kHz); the plant looks the wrench up again then, and whenever the mover has moved 2 um since the
+// last lookup: at 0 mm/s that is 2 kHz, at 1000 mm/s every step.
 void BM_PlantStepMagFloor36Coils(benchmark::State& state) {
   MagFloorPlant fx(true);
+  const double dx_per_step_m = static_cast<double>(state.range(0)) * 1e-3 * 1e-4;
+  mf::plant::Vector6 pose = fx.pose;
+  int step = 0;
   for (auto _ : state) {
+    if (++step % 5 == 0) fx.plant->set_coil_current(0, 1.0 + 1e-3 * (step % 10));
     fx.plant->step();
-    fx.plant->place(fx.pose);  // keep it over the same coils; placing costs a few ns
+    pose[0] = fx.pose[0] + dx_per_step_m * (step % 1000);  // over the same coils, 0.1 s of travel at most
+    fx.plant->place(pose);
     benchmark::DoNotOptimize(fx.plant->truth().pose.data());
   }
   state.counters["energised"] = fx.energised;
   state.counters["realtime_factor_10kHz"] =
       benchmark::Counter(1e-4 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PlantStepMagFloor36Coils)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlantStepMagFloor36Coils)->Arg(0)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 // Arg 0: the table wrench of the energised coils alone. Arg 1: a whole step with no coil energised.
 void BM_PlantParts(benchmark::State& state) {

@@ -91,7 +91,7 @@ ClosedLoop::ClosedLoop(const mf::config::Installation& inst, std::shared_ptr<con
   for (auto& s : sections_)
     if (s->setup.partner >= 0) s->partner_slot = slot_of_id_[s->setup.partner];
   run_self_test_ = options.run_self_test;
-  samples_.reserve(600'000);
+  samples_.reserve(60'000);  // a minute; longer runs grow it
 }
 
 ClosedLoop::~ClosedLoop() = default;

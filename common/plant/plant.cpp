@@ -100,6 +100,7 @@ BodyWrench Plant::damping_wrench(const BodyState& st, const EddyDamping::Drag& d
 }
 
 void Plant::step() {
+  const bool currents_changed = energised_dirty_;
   if (energised_dirty_) {
     energised_.clear();
     for (int k = 0; k < coil_count(); ++k)
@@ -107,13 +108,29 @@ void Plant::step() {
     energised_dirty_ = false;
   }
   // The magnetic wrench is held over the step (the currents are, and the pose moves microns in 0.1 ms); contact
-  // and drag are evaluated at every Runge-Kutta stage, as their stiffness needs.
-  const Vector6 wm = magnetic_wrench_in_mover();
+  // and drag are evaluated at every Runge-Kutta stage, as their stiffness needs. It is looked up again when the
+  // currents changed or the mover has moved more than kWrenchReuse* since the last lookup: at the fieldbus's 2 kHz
+  // at rest, every step at speed. 2 um (or 20 urad, 4 um at a coil 0.2 m out) changes it by about 0.01 N.
+  const Eigen::Vector3d origin0 = body_.origin_of(body_.state());
+  const bool moved = (origin0 - wrench_origin_).cwiseAbs().maxCoeff() > kWrenchReuseM ||
+                     body_.state().mover_to_global.angularDistance(wrench_attitude_) > kWrenchReuseRad;
+  if (currents_changed || moved || !wrench_valid_) {
+    wrench_in_mover_ = magnetic_wrench_in_mover();
+    wrench_origin_ = origin0;
+    wrench_attitude_ = body_.state().mover_to_global;
+    wrench_valid_ = true;
+  }
+  const Vector6& wm = wrench_in_mover_;
   const Eigen::Matrix3d r0 = body_.state().mover_to_global.toRotationMatrix();
   BodyWrench magnetic;
   magnetic.force_in_global = r0 * wm.head<3>();
   magnetic.torque_in_global = r0 * wm.tail<3>();
   bool touching = false;
+  // Contact only where the sheet is within reach this step: the clearance now against twice the distance any point
+  // of the mover (0.3 m out at most) can travel in it. Hovering 1.7 mm up, the springs are skipped.
+  const BodyState& st0 = body_.state();
+  const double reach = 2 * s_.step_s * (st0.velocity_in_global_m_per_s.norm() + 0.3 * st0.omega_in_mover_rad_per_s.norm());
+  const bool contact = s_.contact_enabled && contact_.clearance(body_, st0, parts_.surface) < reach + 1e-5;
   drag_ = damping_coefficients(body_.state());  // gap and tilt change microns within a step: once per step
   body_.step(s_.step_s, [&](const BodyState& st) {
     BodyWrench w = magnetic;
@@ -124,10 +141,10 @@ void Plant::step() {
       w.force_in_global += d.force_in_global;
       w.torque_in_global += d.torque_in_global;
     }
-    if (s_.contact_enabled) touching |= contact_.add_wrench(body_, st, parts_.surface, w);
+    if (contact) touching |= contact_.add_wrench(body_, st, parts_.surface, w);
     return w;
   });
-  if (s_.contact_enabled) contact_.never_below(body_, parts_.surface);
+  if (contact) contact_.never_below(body_, parts_.surface);
   truth_.time_s += s_.step_s;
   truth_.magnetic_wrench_in_global << magnetic.force_in_global, magnetic.torque_in_global;
   update_truth(touching);

@@ -89,6 +89,11 @@ class Plant {
   Vector6 disturbance_ = Vector6::Zero();
   mf::geometry::YawUnwrap yaw_;
   EddyDamping::Drag drag_;  // this step's coefficients
+  static constexpr double kWrenchReuseM = 2e-6, kWrenchReuseRad = 2e-5;
+  Vector6 wrench_in_mover_ = Vector6::Zero();  // the last lookup, and where the mover was for it
+  Eigen::Vector3d wrench_origin_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond wrench_attitude_ = Eigen::Quaterniond::Identity();
+  bool wrench_valid_ = false;
   Truth truth_;
 };
 
