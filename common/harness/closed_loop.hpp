@@ -117,7 +117,6 @@ class ClosedLoop {
   int64_t step_ns_ = 100'000;
   int plant_steps_per_cycle_ = 10;
   int plant_steps_per_fieldbus_ = 5;
-  int plant_step_ = 0;  // within the controller period
   static constexpr int kCurrentRiseSteps = 2;  // 0.2 ms at 10 kHz
   bool run_self_test_ = true;
   std::string self_test_why_;
