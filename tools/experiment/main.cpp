@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "common/config/loader.hpp"
+#include "common/config/parameters.hpp"
 #include "common/experiment/experiments.hpp"
 #include "common/experiment/output.hpp"
 
@@ -36,9 +37,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 mx::ExperimentResult run_one(Models& models, const std::string& name, const std::string& installation, uint64_t seed,
-                             int iterations, const fs::path& out, bool quiet_progress) {
+                             int iterations, const std::vector<std::string>& sets, const fs::path& out,
+                             bool quiet_progress) {
   mx::ExperimentContext c;
   c.installation = mf::config::load_installation_file(mf::config::find_installation(installation, mf::config::default_config_dirs()));
+  for (const auto& kv : sets) {  // "what if": a parameter changed, validated as at load
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--set wants PATH=VALUE, got '" + kv + "'");
+    if (auto why = mf::config::set_parameter(c.installation, kv.substr(0, eq), std::stod(kv.substr(eq + 1))); !why.empty())
+      throw std::invalid_argument("--set " + kv + ": " + why);
+  }
   c.models = models.for_installation(c.installation);
   c.model = &models.harmonic;
   c.seed = seed;
@@ -69,12 +77,15 @@ int main(int argc, char** argv) {
   uint64_t seed = 1;
   int iterations = 0;
   bool list = false;
+  std::vector<std::string> sets;
   app.add_option("name", name, "experiment, or 'all'");
   app.add_option("--installation", installation, "installation (default: prototype64-camera where it applies)");
   app.add_option("--out", out, "output directory");
   app.add_option("--seed", seed, "random seed of the plant, sensors and drives")->capture_default_str();
   app.add_option("--iterations", iterations, "ILC iterations (default: the thesis's)");
   app.add_flag("--list", list, "list the experiments and where they apply");
+  app.add_option("--set", sets, "PATH=VALUE: change a parameter of the installation first (e.g. "
+                               "controller.levitation_height_m=0.0065)");
   CLI11_PARSE(app, argc, argv);
   if (list || name.empty()) {
     for (const auto& e : mx::experiment_list()) {
@@ -100,7 +111,7 @@ int main(int argc, char** argv) {
         const auto t1 = std::chrono::steady_clock::now();
         std::cerr << fmt::format("[{}/{}] {} on {} ...\n", k + 1, jobs.size(), exp, inst);
         try {
-          auto r = run_one(models, exp, inst, seed, iterations, root / rel, true);
+          auto r = run_one(models, exp, inst, seed, iterations, sets, root / rel, true);
           r.runs.clear();
           if (!r.failure.empty()) {
             ++failures;
@@ -140,7 +151,7 @@ int main(int argc, char** argv) {
     }
     const fs::path dir = out.empty() ? fs::path("build/experiments") / name / installation : fs::path(out);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto r = run_one(models, name, installation, seed, iterations, dir, false);
+    const auto r = run_one(models, name, installation, seed, iterations, sets, dir, false);
     print_metrics(r);
     std::cout << fmt::format("  {:.1f} s wall; files in {}\n", seconds_since(t0), dir.string());
     return r.failure.empty() ? 0 : 1;
