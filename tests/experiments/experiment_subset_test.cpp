@@ -40,14 +40,11 @@ TEST_F(Subset, StepInZRisesLikeTheThesis) {
   EXPECT_LT(get(r.metrics, "overshoot_pct"), 2 * get(r.thesis, "overshoot_pct"));
 }
 
-TEST_F(Subset, StepInXOvershootsLessThanFivePercent) {
+TEST_F(Subset, StepInXRisesLikeTheThesisAndOvershootsLessThanFivePercent) {
   const auto r = run("step-x");
-  EXPECT_LT(get(r.metrics, "overshoot_pct"), 5.0);
-  // The issue asks for a rise time within 50 % of the thesis's 0.045 s; ours is slower, from an eddy drag the
-  // magnet model makes about twice the thesis machine's (REPORT.md, step-x). Within a factor of two is held here.
   const double rise = get(r.metrics, "rise_time_s"), thesis = get(r.thesis, "rise_time_s");
-  EXPECT_GT(rise, 0.5 * thesis);
-  EXPECT_LT(rise, 2.0 * thesis);
+  EXPECT_NEAR(rise, thesis, 0.5 * thesis);
+  EXPECT_LT(get(r.metrics, "overshoot_pct"), 5.0);
 }
 
 TEST_F(Subset, LatencyIsBetweenFiveAndNineMilliseconds) {
