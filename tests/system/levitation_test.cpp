@@ -40,6 +40,15 @@ Result ctl(std::vector<std::string> args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
 }
 
+// A fresh magfloorctl discovers the stack from scratch, and on this 2-core host the stack's real-time threads can hold
+// its discovery past the timeout. A command that is idempotent (a goal, disable) and went unanswered is sent again,
+// twice at most; a refusal is not retried.
+Result ctl_idempotent(const std::vector<std::string>& args) {
+  auto r = ctl(args);
+  for (int retry = 0; retry < 2 && r.exit_code != 0 && r.output.find("answered") != std::string::npos; ++retry) r = ctl(args);
+  return r;
+}
+
 struct Deviation {
   double max_xy_m = 0, max_z_m = 0, rms_x_m = 0, rms_y_m = 0, rms_z_m = 0;
   bool any_resting = false;
@@ -157,17 +166,13 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesAndLands) {
   ASSERT_FALSE(j["movers"].empty()) << j.dump();
   EXPECT_EQ(j["movers"][0]["controller"]["state"], "active") << j.dump();
 
-  // A goal from the command line: 10 mm along x. A fresh magfloorctl discovers the stack from scratch, and on this
-  // 2-core host the stack's real-time threads can hold its discovery past the timeout: a goal is idempotent, so an
-  // unanswered one is sent again (twice at most); a refusal is not.
-  auto goal = ctl({"goal", "x=10mm"});
-  for (int retry = 0; retry < 2 && goal.exit_code != 0 && goal.output.find("answered") != std::string::npos; ++retry)
-    goal = ctl({"goal", "x=10mm"});
+  // A goal from the command line: 10 mm along x.
+  const auto goal = ctl_idempotent({"goal", "x=10mm"});
   ASSERT_EQ(goal.exit_code, 0) << goal.output;
   ASSERT_TRUE(wait_levitating(0.010, 0.0002, 5s)) << up_->output();
 
   // Control off: 0 A everywhere, and the mover lands on the cover sheet.
-  const auto off = ctl({"disable"});
+  const auto off = ctl_idempotent({"disable"});
   ASSERT_EQ(off.exit_code, 0) << off.output;
   std::this_thread::sleep_for(500ms);
   ASSERT_TRUE(latest(t));
