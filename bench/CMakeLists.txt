@@ -8,3 +8,5 @@ magfloor_benchmark(plant_bench SOURCES plant_bench.cpp DEPS magfloor_plant magfl
 target_compile_definitions(plant_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
 magfloor_benchmark(sensing_bench SOURCES sensing_bench.cpp DEPS magfloor_sensing magfloor_config)
 target_compile_definitions(sensing_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
+magfloor_benchmark(harness_bench SOURCES harness_bench.cpp DEPS magfloor_harness magfloor_config)
+target_compile_definitions(harness_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
