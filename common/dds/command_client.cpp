@@ -1,5 +1,6 @@
 #include "common/dds/command_client.hpp"
 
+#include <algorithm>
 #include <thread>
 
 #include "common/dds/clock.hpp"
@@ -39,6 +40,10 @@ std::vector<CommandAnswer> CommandClient::send(const CommandRequest& r, int expe
   cmd.stamp().measured_ns(wall_ns());
   cmd.stamp().published_ns(wall_ns());
   commands_.write(cmd);
+  // A reply written before that service's reply writer had matched this reader is lost (volatile): the same command
+  // (same request id) goes out again every kResendEvery until everyone answered, and a service answers a repeat
+  // from its ReplyCache without doing it twice. Each responder counts once.
+  auto last_sent = std::chrono::steady_clock::now();
   while (static_cast<int>(answers.size()) < expected && std::chrono::steady_clock::now() < until) {
     replies_.wait_for_data(std::chrono::milliseconds(50));
     mf::msg::CommandReply reply;
@@ -46,7 +51,14 @@ std::vector<CommandAnswer> CommandClient::send(const CommandRequest& r, int expe
       if (reply.request_id() != cmd.request_id()) continue;
       const std::string message = reply.message().to_string();
       if (!reply.accepted() && (message == "not this section" || message == "not this mover")) continue;
-      answers.push_back({reply.responder().to_string(), reply.accepted(), message});
+      const std::string responder = reply.responder().to_string();
+      const bool seen = std::any_of(answers.begin(), answers.end(), [&](const auto& a) { return a.responder == responder; });
+      if (!seen) answers.push_back({responder, reply.accepted(), message});
+    }
+    if (static_cast<int>(answers.size()) < expected && std::chrono::steady_clock::now() - last_sent > kResendEvery) {
+      cmd.stamp().published_ns(wall_ns());
+      commands_.write(cmd);
+      last_sent = std::chrono::steady_clock::now();
     }
   }
   return answers;

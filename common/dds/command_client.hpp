@@ -33,9 +33,11 @@ class CommandClient {
  public:
   explicit CommandClient(Participant& participant);
   // Waits up to `timeout` for `expected` command readers to match, sends, and gathers answers until `expected`
-  // came (answers "not this section" / "not this mover" are not counted) or the timeout passed.
+  // came (answers "not this section" / "not this mover" are not counted) or the timeout passed, sending the same
+  // command again every kResendEvery meanwhile (services answer a repeat without acting on it twice).
   std::vector<CommandAnswer> send(const CommandRequest& request, int expected, std::chrono::milliseconds timeout);
   int matched_services() const { return commands_.matched(); }
+  static constexpr std::chrono::milliseconds kResendEvery{700};
 
  private:
   std::string sender_;

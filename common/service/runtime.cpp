@@ -1,5 +1,7 @@
 #include "common/service/runtime.hpp"
 
+#include "common/dds/reply_cache.hpp"
+
 #include "common/realtime/scheduling.hpp"
 
 #include <pthread.h>
@@ -207,12 +209,16 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   rt->impl_->command_thread = std::thread([self] {
     auto& impl = *self->impl_;
     mf::msg::Command cmd;
+    mf::dds::ReplyCache answered;
     while (!self->stop_requested()) {
       if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(100))) continue;
       while (impl.command_reader->take(cmd)) {
         if (!is_for(cmd, self->service_)) continue;
         CommandResult result{true, self->instance_ + " alive"};
-        if (cmd.kind() != mf::msg::CMD_PING) {
+        const std::string sender = cmd.sender().to_string();
+        if (const auto before = answered.find(sender, cmd.request_id())) {
+          result = {before->accepted, before->message};  // a client's repeat: answered again, not done twice
+        } else if (cmd.kind() != mf::msg::CMD_PING) {
           std::function<CommandResult(const mf::msg::Command&)> handler;
           {
             std::lock_guard lock(impl.mutex);
@@ -224,6 +230,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
           } else {
             result = handler(cmd);
           }
+          answered.remember(sender, cmd.request_id(), {result.accepted, result.message});
         }
         mf::msg::CommandReply reply;
         reply.request_id(cmd.request_id());
