@@ -67,6 +67,7 @@ void precision(Lab& lab) {
   for (int a = 0; a < 6; ++a)
     lab.metric(fmt::format("true_sigma_{}_{}", kAxisNames[a], unit(a)), in_unit(a, ours_true[a]));
   lab.keep_run("precision");
+  lab.plot("precision_axes", "axes", {"precision"}, "small steps in each axis in turn (Fig. 6.1-6.3)");
   lab.note("sigma of the measured pose less the reference over each axis's trial (0.5 s hold, then +s, 0, -s, 0 for "
            "1 s each), as Table 6.1; true_sigma_* is the same for the plant's true pose, which the thesis could not see.");
 }
@@ -173,6 +174,7 @@ void step_test(Lab& lab, int axis, double size, const StepThesis& thesis) {
     lab.metric(fmt::format("disturbance_{}_{}", kAxisNames[b], unit(b)), in_unit(b, disturbance[b]), published);
   }
   lab.keep_run("steps");
+  lab.plot("steps_axes", "axes", {"steps"}, "four steps, up and down (§6.3)");
   lab.note("averages over four steps (two up, two down, §6.3), 1.5 s each, on the measured pose; settling time is "
            "NaN when a step had not stayed within 2 % by the last tenth of its 1.5 s; disturbance_* is the largest "
            "departure of another axis from its value at the step.");
