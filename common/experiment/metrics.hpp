@@ -45,7 +45,6 @@ double mean_abs_xy(const Samples& s, size_t first, size_t last, int lag = 0, con
 
 struct Band {
   double min = kNaN, max = kNaN;
-  double half_width() const { return 0.5 * (max - min); }
 };
 Band band(const Samples& s, size_t first, size_t last, const Signal& y);
 // The largest deviation of y from its value at samples[from], over [from, last).

@@ -42,10 +42,7 @@ std::string anchor(const std::string& heading) {
 std::string cell(double v) {
   if (!std::isfinite(v)) return "—";
   if (v == 0) return "0";
-  const double a = std::abs(v);
-  if (a >= 100) return fmt::format("{:.0f}", v);
-  if (a >= 1) return fmt::format("{:.3g}", v);
-  return fmt::format("{:.3g}", v);
+  return std::abs(v) >= 100 ? fmt::format("{:.0f}", v) : fmt::format("{:.3g}", v);
 }
 
 }  // namespace

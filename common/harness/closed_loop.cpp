@@ -42,7 +42,7 @@ struct ClosedLoop::Section {
   bool have_report = false;
   double own_current_a = 0, bus_v = 80;
   int partner_slot = -1;
-  bool request_on = false, request_off = false, request_self_test = false;
+  bool request_on = false, request_self_test = false;
   bool self_test_done = false;
   uint64_t cycle = 0;
 };
@@ -154,7 +154,6 @@ void ClosedLoop::fieldbus_cycle() {
     in.target_enable = s.targets.enable();
     in.target_cycle = s.targets.cycle();
     in.request_drives_on = std::exchange(s.request_on, false);
-    in.request_drives_off = std::exchange(s.request_off, false);
     in.request_self_test = std::exchange(s.request_self_test, false);
     s.new_targets = false;
     const auto& out = s.core.update(in, s.feedback.data());
