@@ -19,6 +19,7 @@
 #include "common/dds/reader.hpp"
 #include "controllerPubSubTypes.h"
 #include "posePubSubTypes.h"
+#include "tests/support/ctl.hpp"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
@@ -26,28 +27,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result ctl(std::vector<std::string> args) {
-  std::vector<std::string> argv{bin_path("magfloorctl")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--domain", std::to_string(test_domain_id()), "--timeout", "5"});
-  Process p(argv);
-  const int status = p.wait(30s);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
-}
-
-// A fresh magfloorctl discovers the stack from scratch, and on this 2-core host the stack's real-time threads can hold
-// its discovery past the timeout. A command that is idempotent (a goal, disable) and went unanswered is sent again,
-// twice at most; a refusal is not retried.
-Result ctl_idempotent(const std::vector<std::string>& args) {
-  auto r = ctl(args);
-  for (int retry = 0; retry < 2 && r.exit_code != 0 && r.output.find("answered") != std::string::npos; ++retry) r = ctl(args);
-  return r;
-}
+CtlResult ctl(std::vector<std::string> args) { return run_ctl(std::move(args), 5, 30s); }
 
 struct Deviation {
   double max_xy_m = 0, max_z_m = 0, rms_x_m = 0, rms_y_m = 0, rms_z_m = 0;
@@ -167,12 +147,12 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesAndLands) {
   EXPECT_EQ(j["movers"][0]["controller"]["state"], "active") << j.dump();
 
   // A goal from the command line: 10 mm along x.
-  const auto goal = ctl_idempotent({"goal", "x=10mm"});
+  const auto goal = run_ctl_idempotent({"goal", "x=10mm"}, 5, 30s);
   ASSERT_EQ(goal.exit_code, 0) << goal.output;
   ASSERT_TRUE(wait_levitating(0.010, 0.0002, 5s)) << up_->output();
 
   // Control off: 0 A everywhere, and the mover lands on the cover sheet.
-  const auto off = ctl_idempotent({"disable"});
+  const auto off = run_ctl_idempotent({"disable"}, 5, 30s);
   ASSERT_EQ(off.exit_code, 0) << off.output;
   std::this_thread::sleep_for(500ms);
   ASSERT_TRUE(latest(t));

@@ -15,6 +15,7 @@
 #include "common/planner/trajectory.hpp"
 #include "posePubSubTypes.h"
 #include "referencePubSubTypes.h"
+#include "tests/support/ctl.hpp"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
@@ -22,19 +23,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result ctl(std::vector<std::string> args) {
-  std::vector<std::string> argv{bin_path("magfloorctl")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--domain", std::to_string(test_domain_id()), "--timeout", "5"});
-  Process p(argv);
-  const int status = p.wait(20s);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
-}
+CtlResult ctl(std::vector<std::string> args) { return run_ctl(std::move(args), 5, 20s); }
 
 class PlannerService : public ::testing::Test {
  protected:

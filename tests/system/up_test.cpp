@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/ctl.hpp"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
@@ -31,11 +32,10 @@ Result run(std::vector<std::string> argv, std::chrono::milliseconds timeout = 20
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
 }
 
-Result ctl(std::vector<std::string> args) {
-  std::vector<std::string> argv{bin_path("magfloorctl")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--domain", domain()});
-  return run(argv);
+CtlResult ctl(std::vector<std::string> args) {
+  auto r = run_ctl(std::move(args), 0, 20s);
+  EXPECT_NE(r.exit_code, -1) << "did not finish: " << r.output;
+  return r;
 }
 
 class UpTest : public ::testing::Test {

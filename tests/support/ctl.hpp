@@ -1,0 +1,22 @@
+#pragma once
+// magfloorctl from a multi-process test, on the test's own DDS domain.
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace mf::testing {
+
+struct CtlResult {
+  int exit_code;  // -1 if it did not exit within `wait`
+  std::string output;
+};
+
+// `timeout_s` > 0 adds --timeout (seconds magfloorctl waits for answers); `wait` bounds the whole run.
+CtlResult run_ctl(std::vector<std::string> args, int timeout_s, std::chrono::milliseconds wait);
+
+// For an idempotent command (a goal, disable): a fresh magfloorctl discovers the stack from scratch, and on a 2-core
+// host the stack's real-time threads can hold its discovery past the timeout, so an unanswered one is sent again,
+// twice at most; a refusal is not retried.
+CtlResult run_ctl_idempotent(const std::vector<std::string>& args, int timeout_s, std::chrono::milliseconds wait);
+
+}  // namespace mf::testing
