@@ -86,4 +86,18 @@ class Runtime {
   std::vector<long> participant_threads_;
 };
 
+// main() of a per-mover service (one process per mover, `--mover ID`): `Service(rt, mover_index).run()`.
+template <class Service>
+int main_per_mover(int argc, char** argv, const std::string& service_name) {
+  int mover = 0;
+  return Runtime::main(
+      argc, argv, service_name, [&](CLI::App& app) { app.add_option("--mover", mover, "mover id")->capture_default_str(); },
+      [&](Runtime& rt) {
+        return with_mover(rt, mover, [&](int index) {
+          Service service(rt, index);
+          return service.run();
+        });
+      });
+}
+
 }  // namespace mf::service

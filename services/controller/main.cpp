@@ -412,14 +412,4 @@ class ControllerService {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  int mover = 0;
-  return mf::service::Runtime::main(
-      argc, argv, "controller", [&](CLI::App& app) { app.add_option("--mover", mover, "mover id")->capture_default_str(); },
-      [&](mf::service::Runtime& rt) {
-        return mf::service::with_mover(rt, mover, [&](int index) {
-          ControllerService service(rt, index);
-          return service.run();
-        });
-      });
-}
+int main(int argc, char** argv) { return mf::service::main_per_mover<ControllerService>(argc, argv, "controller"); }

@@ -341,14 +341,4 @@ class PlannerService {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  int mover = 0;
-  return mf::service::Runtime::main(
-      argc, argv, "planner", [&](CLI::App& app) { app.add_option("--mover", mover, "mover id")->capture_default_str(); },
-      [&](mf::service::Runtime& rt) {
-        return mf::service::with_mover(rt, mover, [&](int index) {
-          PlannerService service(rt, index);
-          return service.run();
-        });
-      });
-}
+int main(int argc, char** argv) { return mf::service::main_per_mover<PlannerService>(argc, argv, "planner"); }
