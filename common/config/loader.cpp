@@ -135,4 +135,23 @@ std::vector<std::filesystem::path> default_config_dirs() {
   return dirs;
 }
 
+std::filesystem::path default_topic_table_file() {
+  if (const char* env = std::getenv("MAGFLOOR_TOPIC_TABLE"); env && *env) return env;
+  return std::filesystem::path(MAGFLOOR_SOURCE_ROOT) / "deploy" / "topics.textproto";
+}
+
+TopicTable load_topic_table(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file.string(), 0, 0, "", "cannot be read (missing or not permitted)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  TopicTable table;
+  pb::TextFormat::Parser parser;
+  FirstError errors;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(buffer.str(), &table))
+    throw ConfigError(file.string(), errors.line(), errors.column(), "", explain_parse_error(errors.message()));
+  return table;
+}
+
 }  // namespace mf::config

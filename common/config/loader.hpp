@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/config/magfloor_config.pb.h"
+#include "common/config/topic_table.pb.h"
 
 namespace mf::config {
 
@@ -40,5 +41,10 @@ std::filesystem::path find_installation(std::string_view name, const std::vector
 // The config directories a process searches: $MAGFLOOR_CONFIG_DIR, then <root>/deploy/config for the source
 // root the binary was built from.
 std::vector<std::filesystem::path> default_config_dirs();
+
+// deploy/topics.textproto (common/config/topic_table.proto): $MAGFLOOR_TOPIC_TABLE, else the source tree's.
+std::filesystem::path default_topic_table_file();
+// Throws ConfigError naming the file and line when it is missing or does not parse.
+TopicTable load_topic_table(const std::filesystem::path& file);
 
 }  // namespace mf::config

@@ -69,7 +69,12 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     throw DdsError("participant profile '" + options.profile + "' is not in " + file);
   if (!options.name.empty()) qos.name(options.name);
   if (!options.discovery_server.empty()) make_discovery_client(qos, options.discovery_server);
-  participant_ = factory->create_participant(options.domain_id, qos);
+  // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
+  // any writer's type, nested types included (DESIGN.md, Fast DDS notes). A participant that watches discovery
+  // (the spy's) also asks.
+  qos.wire_protocol().builtin.typelookup_config.use_server = true;
+  qos.wire_protocol().builtin.typelookup_config.use_client = options.listener != nullptr;
+  participant_ = factory->create_participant(options.domain_id, qos, options.listener, fdds::StatusMask::none());
   if (!participant_)
     throw DdsError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +
                    " with profile '" + options.profile + "'");
@@ -87,6 +92,11 @@ Participant::~Participant() {
 }
 
 fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport& type) {
+  // Announce the type by its TypeInformation only, not by a TypeObject in discovery: Fast DDS 2.9 builds a
+  // DynamicType from a discovered TypeObject in its discovery thread, and crashes there on an array of a struct it
+  // does not know (TypeObjectFactory::get_array_identifier). A spy asks the type lookup service instead.
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(true);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
       participant_->find_type(type.get_type_name()).empty())
     throw DdsError("could not register type " + type.get_type_name());

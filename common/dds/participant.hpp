@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
@@ -27,6 +28,8 @@ struct ParticipantOptions {
   std::string qos_file;                        // empty: default_qos_file()
   std::string name;                            // shown by the spy, e.g. "amplifier/3"
   std::string discovery_server;                // "ip:port": become a client of that discovery server
+  // Told of discovery (participants, endpoints, types): the spy's. Not owned; must outlive the participant.
+  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
 };
 
 // $MAGFLOOR_QOS_FILE, else deploy/qos/magfloor_qos.xml of the source tree the binary was built from.

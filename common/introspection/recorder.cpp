@@ -1,0 +1,94 @@
+#include "common/introspection/recorder.hpp"
+
+#include <fmt/format.h>
+
+#include "common/dds/clock.hpp"
+#include "common/dds/topics.hpp"
+
+namespace mf::introspection {
+
+Recorder::Recorder(const RecorderOptions& options) : options_(options), observer_(options.observer) {
+  if (options.format != "csv")
+    throw std::runtime_error("--format " + options.format + " is not supported yet (csv is)");
+  // Attached as each reader is made, so that no sample arrives before the recorder listens.
+  observer_.set_consumer_factory([this](const std::string& topic) -> TopicTap::Consumer {
+    if (!options_.topics.matches(topic)) return {};
+    std::lock_guard lock(mutex_);
+    recorded_.insert(topic);
+    return [this, topic](const diagnostics::SampleMeta& meta, const diagnostics::Fields& f) { on_sample(topic, meta, f); };
+  });
+  if (!options.on_run) {
+    log_ = std::make_unique<diagnostics::CsvLog>(options.out_dir, options.max_file_bytes);
+    return;
+  }
+  TopicTap* state = observer_.tap(std::string(dds::kPlannerStateTopic.name));
+  if (!state) throw std::runtime_error("--on-run: cannot read mf/planner/state (type not known)");
+  state->add_consumer([this](const diagnostics::SampleMeta&, const diagnostics::Fields& f) { on_planner_state(f); });
+}
+
+Recorder::~Recorder() { close(); }
+
+void Recorder::on_planner_state(const diagnostics::Fields& fields) {
+  const auto* log_run = diagnostics::find_field(fields, "log_run");
+  const auto* run_id = diagnostics::find_field(fields, "run_id");
+  if (!log_run || !run_id) return;
+  const bool on = diagnostics::value_number(log_run->value) != 0;
+  const auto id = static_cast<uint64_t>(diagnostics::value_number(run_id->value));
+  std::lock_guard lock(mutex_);
+  if (on && (!log_ || id != current_run_)) {
+    current_run_ = id;
+    log_ = std::make_unique<diagnostics::CsvLog>(options_.out_dir / fmt::format("run-{}", id), options_.max_file_bytes);
+    ++runs_started_;
+  } else if (!on && log_) {
+    log_.reset();  // flushes and closes
+  }
+}
+
+void Recorder::on_sample(const std::string& topic, const diagnostics::SampleMeta& meta,
+                         const diagnostics::Fields& fields) {
+  std::lock_guard lock(mutex_);
+  if (!log_) return;
+  log_->write(topic, meta, fields);
+  ++totals_[topic].rows;
+}
+
+void Recorder::poll() {
+  observer_.tap_topics(options_.topics);
+  std::lock_guard lock(mutex_);
+  if (log_) log_->flush();
+}
+
+std::map<std::string, TopicRecord> Recorder::totals() const {
+  std::map<std::string, TopicRecord> out;
+  std::set<std::string> recorded;
+  {
+    std::lock_guard lock(mutex_);
+    out = totals_;
+    recorded = recorded_;
+  }
+  const int64_t now = dds::wall_ns();
+  observer_.for_each_tap([&](const std::string& topic, TopicTap& tap) {
+    if (!recorded.count(topic)) return;
+    out[topic].dropped = tap.stats(now).lost + tap.health().samples_lost;
+  });
+  return out;
+}
+
+std::string Recorder::summary() const {
+  std::string text;
+  for (const auto& [topic, t] : totals())
+    text += fmt::format("{}: {} samples written, {} dropped\n", topic, t.rows, t.dropped);
+  return text.empty() ? "no topic recorded\n" : text;
+}
+
+bool Recorder::recording() const {
+  std::lock_guard lock(mutex_);
+  return log_ != nullptr;
+}
+
+void Recorder::close() {
+  std::lock_guard lock(mutex_);
+  log_.reset();
+}
+
+}  // namespace mf::introspection

@@ -1,0 +1,125 @@
+// The writers the spy and recorder tests watch, in their own process:
+//   mf-spy-peer pose DOMAIN RATE_HZ SECONDS    mf/pose at RATE_HZ, values a function of the frame number
+//   mf-spy-peer probe DOMAIN RATE_HZ SECONDS   mf/probe/status, a type the spy is not compiled with
+//   mf-spy-peer runs DOMAIN                    mf/pose at 1 kHz and two planner runs with log_run set
+// Prints "ready" once matched or after 1 s, and "published N" at the end.
+#include <signal.h>
+#include <time.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "common/dds/clock.hpp"
+#include "common/dds/writer.hpp"
+#include "posePubSubTypes.h"
+#include "probePubSubTypes.h"
+#include "probeTypeObject.h"
+#include "referencePubSubTypes.h"
+#include "tests/dds/spy_values.hpp"
+
+namespace {
+
+struct Ticker {
+  explicit Ticker(double rate_hz) : period_ns(static_cast<int64_t>(1e9 / rate_hz)) { clock_gettime(CLOCK_MONOTONIC, &next); }
+  void wait() {
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1'000'000'000) next.tv_nsec -= 1'000'000'000, ++next.tv_sec;
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+  }
+  int64_t period_ns;
+  timespec next{};
+};
+
+std::unique_ptr<mf::dds::Participant> make_participant(uint32_t domain) {
+  mf::dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "spy-peer";
+  return std::make_unique<mf::dds::Participant>(o);
+}
+
+int publish_pose(mf::dds::Participant& p, double rate_hz, double seconds) {
+  mf::dds::Writer<mf::msg::MoverPosePubSubType> writer(p, mf::dds::kPoseTopic);
+  writer.wait_for_readers(1, std::chrono::seconds(1));  // a recorder started first gets the first sample
+  std::printf("ready\n");
+  std::fflush(stdout);
+  Ticker tick(rate_hz);
+  const auto n = static_cast<uint32_t>(rate_hz * seconds);
+  for (uint32_t i = 1; i <= n; ++i) {
+    writer.write(mf::testing::pose_sample(i, mf::dds::wall_ns()));
+    tick.wait();
+  }
+  std::printf("published %u\n", n);
+  return 0;
+}
+
+int publish_probe(mf::dds::Participant& p, double rate_hz, double seconds) {
+  registerprobeTypes();
+  auto* topic = p.topic<mf::probe::FutureStatusPubSubType>("mf/probe/status");
+  eprosima::fastdds::dds::DataWriterQos qos = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
+  auto* writer = p.publisher()->create_datawriter(topic, qos);
+  if (!writer) return 1;
+  std::printf("ready\n");
+  std::fflush(stdout);
+  Ticker tick(rate_hz);
+  const auto n = static_cast<uint32_t>(rate_hz * seconds);
+  for (uint32_t i = 1; i <= n; ++i) {
+    auto sample = mf::testing::probe_sample(i);
+    writer->write(&sample);
+    tick.wait();
+  }
+  std::printf("published %u\n", n);
+  p.publisher()->delete_datawriter(writer);
+  return 0;
+}
+
+// Two runs of 2 s with log_run set (run ids 1 and 2), 1 s apart, mf/pose at 1 kHz throughout.
+int publish_runs(mf::dds::Participant& p) {
+  mf::dds::Writer<mf::msg::MoverPosePubSubType> pose(p, mf::dds::kPoseTopic);
+  mf::dds::Writer<mf::msg::PlannerStatePubSubType> state(p, mf::dds::kPlannerStateTopic);
+  mf::msg::PlannerState s{};
+  auto set = [&](uint32_t run, bool log) {
+    s.run_id(run);
+    s.log_run(log);
+    state.write(s);
+  };
+  std::printf("ready\n");
+  std::fflush(stdout);
+  set(0, false);
+  Ticker tick(1000);
+  uint32_t i = 0;
+  auto run_for = [&](int ms) {
+    for (int k = 0; k < ms; ++k, tick.wait()) pose.write(mf::testing::pose_sample(++i, mf::dds::wall_ns()));
+  };
+  run_for(1000);
+  set(1, true);
+  run_for(2000);
+  set(1, false);
+  run_for(1000);
+  set(2, true);
+  run_for(2000);
+  set(2, false);
+  run_for(1000);
+  std::printf("published %u\n", i);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: mf-spy-peer pose|probe|runs DOMAIN [RATE_HZ SECONDS]\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  auto p = make_participant(static_cast<uint32_t>(std::atoi(argv[2])));
+  const double rate = argc > 3 ? std::atof(argv[3]) : 1000;
+  const double seconds = argc > 4 ? std::atof(argv[4]) : 10;
+  if (mode == "pose") return publish_pose(*p, rate, seconds);
+  if (mode == "probe") return publish_probe(*p, rate, seconds);
+  if (mode == "runs") return publish_runs(*p);
+  return 2;
+}
