@@ -43,6 +43,7 @@ void Controller::configure(const ControllerSettings& s, const mf::magnetics::Har
     if (!seen[c.section_id]++) section_ids_.push_back(c.section_id);
   }
   reports_.assign(section_ids_.size(), SectionReport::kUnknown);
+  cycles_since_report_.assign(section_ids_.size(), 0);
   engaged_.assign(section_ids_.size(), false);
   commands_.assign(section_ids_.size(), SectionCommand{});
   release_left_.assign(section_ids_.size(), 0);
@@ -61,7 +62,9 @@ int Controller::section_slot(int id) const { return id >= 0 && id < kMaxSectionI
 
 void Controller::set_section_report(int section_id, SectionReport report) {
   const int slot = section_slot(section_id);
-  if (slot >= 0) reports_[slot] = report;
+  if (slot < 0) return;
+  reports_[slot] = report;
+  cycles_since_report_[slot] = 0;
 }
 
 std::string Controller::enable_drives() {
@@ -255,7 +258,8 @@ const ControllerOutputs& Controller::update(const ControllerInputs& in) {
     return out_;
   }
   for (size_t k = 0; k < commands_.size(); ++k) {
-    if (engaged_[k] && (reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault)) {
+    const bool silent = cycles_since_report_[k]++ > s_.safety.section_silent_cycles;
+    if (engaged_[k] && (silent || reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault)) {
       trip(Shutoff::kSectionFault, section_ids_[k]);
       break;
     }

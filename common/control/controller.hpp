@@ -143,6 +143,7 @@ class Controller {
   int cycles_since_new_frame_ = 0;
   std::vector<int> section_ids_;
   std::vector<SectionReport> reports_;
+  std::vector<int> cycles_since_report_;  // per section slot; reset by set_section_report
   std::vector<bool> engaged_;
   std::vector<int> release_left_;
   std::vector<int> slot_of_id_;

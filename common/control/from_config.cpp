@@ -47,6 +47,7 @@ ControllerSettings controller_settings(const mf::config::Installation& inst, int
   s.safety.model_cz_min_m = safety.model_cz_min_m();
   s.safety.model_cz_max_m = safety.model_cz_max_m();
   s.safety.max_ramp_lag_m = safety.max_ramp_lag_m();
+  s.safety.section_silent_cycles = static_cast<int>(std::lround(safety.section_report_timeout_s() / s.period_s));
   s.coil_resistance_ohm = inst.stator().coil().resistance_ohm();
   s.travel_limit_x_m = inst.stator().travel_limit_x_m();
   s.travel_limit_y_m = inst.stator().travel_limit_y_m();

@@ -15,7 +15,7 @@ const char* shutoff_name(Shutoff s) {
     case Shutoff::kCoilsOutOfRange: return "too many active coils outside the model's cz range";
     case Shutoff::kRampLag: return "fell behind the ramp";
     case Shutoff::kPoseInvalid: return "pose invalid or not finite";
-    case Shutoff::kSectionFault: return "a stator section faulted or went fail-safe";
+    case Shutoff::kSectionFault: return "a stator section faulted, went fail-safe or stopped reporting";
     case Shutoff::kOperator: return "disabled by the operator";
     case Shutoff::kAllocation: return "too few coils under the mover to make the wrench";
   }

@@ -31,6 +31,9 @@ struct SafetySettings {
   double model_cz_min_m = -0.008;   // (4): the model's valid cz range
   double model_cz_max_m = 0.0;
   double max_ramp_lag_m = 0.02;     // behind a moving reference by more than this
+  // An engaged section whose report has not come for this many cycles has failed as far as the controller can
+  // tell: its amplifier's host or link is gone (it has gone fail-safe on its own by then).
+  int section_silent_cycles = 25;
 };
 
 struct SafetyInputs {

@@ -23,10 +23,13 @@ class ControllerTest : public ::testing::Test {
     in_.reference_valid = true;
     in_.reference << 0, 0, 0.006, 0, 0, 0;
   }
-  const ControllerOutputs& step() {
+  // One cycle, with the section's report arriving as the amplifier's feedback does (unless `report` is false).
+  const ControllerOutputs& step(bool report = true) {
     ++in_.frame;
+    if (report) c_.set_section_report(0, section_report_);
     return c_.update(in_);
   }
+  SectionReport section_report_ = SectionReport::kActive;
   void levitate() {
     step();
     ASSERT_EQ(c_.enable_drives(), "");
@@ -136,10 +139,20 @@ TEST_F(ControllerTest, StalePoseNaNPoseAndSectionFaultShutOff) {
   in_.pose[kZ] = 0.0043;
   c_.enable_control();
   step();
-  c_.set_section_report(0, SectionReport::kFailsafe);
+  section_report_ = SectionReport::kFailsafe;
   const auto& o = step();
   EXPECT_EQ(o.shutoff, Shutoff::kSectionFault);
   EXPECT_EQ(o.shutoff_section, 0);
+}
+
+TEST_F(ControllerTest, AnEngagedSectionThatStopsReportingShutsOffNamingIt) {
+  levitate();
+  for (int i = 0; i < settings_.safety.section_silent_cycles; ++i)
+    ASSERT_EQ(step(false).shutoff, Shutoff::kNone) << "cycle " << i;  // a late report is not yet a failure
+  const auto& o = step(false);
+  EXPECT_EQ(o.shutoff, Shutoff::kSectionFault);
+  EXPECT_EQ(o.shutoff_section, 0);
+  EXPECT_EQ(o.state, ControllerState::kShutOff);
 }
 
 TEST_F(ControllerTest, TooHighIsCoilsOutOfRange) {
