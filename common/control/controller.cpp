@@ -45,6 +45,7 @@ void Controller::configure(const ControllerSettings& s, const mf::magnetics::Har
   reports_.assign(section_ids_.size(), SectionReport::kUnknown);
   cycles_since_report_.assign(section_ids_.size(), 0);
   engaged_.assign(section_ids_.size(), false);
+  engaged_cycles_.assign(section_ids_.size(), 0);
   commands_.assign(section_ids_.size(), SectionCommand{});
   release_left_.assign(section_ids_.size(), 0);
   slot_of_id_.assign(kMaxSectionId, -1);
@@ -117,6 +118,9 @@ std::string Controller::reset() {
   out_.shutoff = Shutoff::kNone;
   out_.shutoff_section = -1;
   out_.shutoff_value = 0;
+  // Every section hears enable low again: one that went fail-safe while cut off from this controller resumes only
+  // after a disable (drive/section_controller), and it heard none while the shut-off's release went unheard.
+  std::fill(release_left_.begin(), release_left_.end(), kReleaseCycles);
   return "";
 }
 
@@ -173,10 +177,12 @@ void Controller::plan_sections(bool energise) {
     SectionCommand& c = commands_[k];
     if (has_active) {
       c.publish = c.enable = true;
+      engaged_cycles_[k] = engaged_[k] ? engaged_cycles_[k] + 1 : 1;
       engaged_[k] = true;
       release_left_[k] = kReleaseCycles;
     } else if (engaged_[k] || release_left_[k] > 0) {
       engaged_[k] = false;  // left behind, or the controller stopped: 0 A and enable low
+      engaged_cycles_[k] = 0;
       c.publish = true;
       c.enable = false;
       --release_left_[k];
@@ -259,7 +265,8 @@ const ControllerOutputs& Controller::update(const ControllerInputs& in) {
   }
   for (size_t k = 0; k < commands_.size(); ++k) {
     const bool silent = cycles_since_report_[k]++ > s_.safety.section_silent_cycles;
-    if (engaged_[k] && (silent || reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault)) {
+    const bool failed = silent || reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault;
+    if (engaged_[k] && engaged_cycles_[k] > kSectionEngageGraceCycles && failed) {
       trip(Shutoff::kSectionFault, section_ids_[k]);
       break;
     }

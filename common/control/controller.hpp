@@ -22,6 +22,11 @@ enum class ControllerState : uint8_t { kIdle = 0, kDrivesEnabled = 1, kActive = 
 const char* controller_state_name(ControllerState s);
 
 // What an amplifier says of its section (SECTION_* in idl/coils.idl).
+// A section just engaged leaves fail-safe when it sees enabled targets after a disable (drive/section_controller):
+// for the round trip of that, its reports may still say fail-safe. Only after this many cycles engaged does a
+// fail-safe or fault report, or silence, shut the mover off.
+inline constexpr int kSectionEngageGraceCycles = 10;
+
 enum class SectionReport : uint8_t { kUnknown = 255, kIdle = 0, kActive = 1, kFailsafe = 2, kFault = 3, kSelfTest = 4 };
 
 struct PidGains {
@@ -145,6 +150,7 @@ class Controller {
   std::vector<SectionReport> reports_;
   std::vector<int> cycles_since_report_;  // per section slot; reset by set_section_report
   std::vector<bool> engaged_;
+  std::vector<int> engaged_cycles_;  // cycles each section has been engaged without a break
   std::vector<int> release_left_;
   std::vector<int> slot_of_id_;
   std::vector<SectionCommand> commands_;

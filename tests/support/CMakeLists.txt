@@ -1,4 +1,4 @@
-add_library(magfloor_test_support STATIC process.cpp ctl.cpp)
+add_library(magfloor_test_support STATIC process.cpp ctl.cpp testbed.cpp)
 target_link_libraries(magfloor_test_support PUBLIC magfloor_launch)
 target_include_directories(magfloor_test_support PUBLIC ${MAGFLOOR_SOURCE_ROOT})
 target_compile_definitions(magfloor_test_support PUBLIC

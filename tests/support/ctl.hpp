@@ -11,12 +11,15 @@ struct CtlResult {
   std::string output;
 };
 
-// `timeout_s` > 0 adds --timeout (seconds magfloorctl waits for answers); `wait` bounds the whole run.
-CtlResult run_ctl(std::vector<std::string> args, int timeout_s, std::chrono::milliseconds wait);
+// `timeout_s` > 0 adds --timeout (seconds magfloorctl waits for answers); `wait` bounds the whole run. `prefix`
+// runs it elsewhere (a test bed host: TestBed::on's ip netns exec ... env ...).
+CtlResult run_ctl(std::vector<std::string> args, int timeout_s, std::chrono::milliseconds wait,
+                  const std::vector<std::string>& prefix = {});
 
 // For an idempotent command (a goal, disable): a fresh magfloorctl discovers the stack from scratch, and on a 2-core
 // host the stack's real-time threads can hold its discovery past the timeout, so an unanswered one is sent again,
 // twice at most; a refusal is not retried.
-CtlResult run_ctl_idempotent(const std::vector<std::string>& args, int timeout_s, std::chrono::milliseconds wait);
+CtlResult run_ctl_idempotent(const std::vector<std::string>& args, int timeout_s, std::chrono::milliseconds wait,
+                             const std::vector<std::string>& prefix = {});
 
 }  // namespace mf::testing

@@ -15,3 +15,9 @@ magfloor_gtest(levitation_system_test SOURCES levitation_test.cpp
 add_dependencies(levitation_system_test magfloor-launch magfloor-supervisor magfloorctl magfloor-sim magfloor-amplifier
   magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
 set_tests_properties(levitation_system_test system_up_test PROPERTIES FIXTURES_REQUIRED magnetics_table)
+
+magfloor_gtest(multihost_test SOURCES multihost_test.cpp
+  DEPS magfloor_test_support magfloor_config nlohmann_json::nlohmann_json LABELS system TIMEOUT 420)
+add_dependencies(multihost_test magfloor-supervisor magfloorctl magfloor-sim magfloor-amplifier
+  magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
+set_tests_properties(multihost_test PROPERTIES FIXTURES_REQUIRED magnetics_table)

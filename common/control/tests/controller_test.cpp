@@ -138,11 +138,29 @@ TEST_F(ControllerTest, StalePoseNaNPoseAndSectionFaultShutOff) {
   c_.reset();
   in_.pose[kZ] = 0.0043;
   c_.enable_control();
-  step();
+  // Just re-engaged, the section may report fail-safe for a few cycles before it resumes.
+  section_report_ = SectionReport::kFailsafe;
+  for (int i = 0; i <= kSectionEngageGraceCycles; ++i) ASSERT_EQ(step().shutoff, Shutoff::kNone) << "cycle " << i;
+  section_report_ = SectionReport::kActive;
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(step().shutoff, Shutoff::kNone);
+  // Engaged, a fail-safe report shuts off at once, naming the section.
   section_report_ = SectionReport::kFailsafe;
   const auto& o = step();
   EXPECT_EQ(o.shutoff, Shutoff::kSectionFault);
   EXPECT_EQ(o.shutoff_section, 0);
+}
+
+TEST_F(ControllerTest, AResetTellsEverySectionEnableLowSoThatAFailSafeOneCanResume) {
+  levitate();
+  section_report_ = SectionReport::kFailsafe;
+  for (int i = 0; i < 40; ++i) step(false);  // cut off: silent, then shut off; its release went unheard
+  ASSERT_EQ(c_.output().state, ControllerState::kShutOff);
+  for (int i = 0; i < 5; ++i) step(false);
+  EXPECT_FALSE(c_.output().sections[0].publish);
+  EXPECT_EQ(c_.reset(), "");
+  const auto& o = step();
+  EXPECT_TRUE(o.sections[0].publish);
+  EXPECT_FALSE(o.sections[0].enable);
 }
 
 TEST_F(ControllerTest, AnEngagedSectionThatStopsReportingShutsOffNamingIt) {
