@@ -1,4 +1,4 @@
-// The closed loop across hosts (issue 10): prototype64-racks, its two sections' amplifiers each on a rack PC of its
+// Issue 10's multi-host tests. The closed loop across hosts: prototype64-racks, its two sections' amplifiers each on a rack PC of its
 // own, the plant simulator on another, the controller, fusion, gateways and planner on a third: network
 // namespaces on one bridge (tests/support/testbed.hpp), DDS over UDP between them (profile magfloor_lan, no
 // shared memory), with simple multicast discovery and with a Fast DDS discovery server. The Vicon datagrams cross
@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <ctime>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -228,6 +230,99 @@ TEST_F(MultiHost, KillingTheControllerLeavesEverySectionAtZeroAmps) {
       all_zero = all_zero && sec["state"] == "failsafe" && sec["max_abs_current_a"].get<double>() < 0.02;
   }
   EXPECT_TRUE(all_zero) << last.dump();
+}
+
+// The MagFloor's eight sections, each amplifier on a rack PC of its own, fed by one target writer on the control
+// host (the full 16-process MagFloor loop needs more than this machine's two cores in real time; its safety, the
+// part each rack PC owns, runs here): every section follows, a cut link fails that section safe alone, and a dead
+// writer fails every section safe within the installation's deadline.
+class MagFloorRacks : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    clean_dds_shared_memory();
+    installation_ = config::load_installation_file(std::filesystem::path(MAGFLOOR_SOURCE_ROOT) /
+                                                   "deploy/config/magfloor-camera.textproto");
+    std::vector<std::string> hosts{"control"};
+    for (const auto& sec : installation_.stator().sections()) hosts.push_back(sec.host());
+    bed_ = std::make_unique<TestBed>(hosts);
+    // Fair scheduling for all (eight amplifiers and the writer on two cores, as in amplifier_system_test).
+    env_ = {"MAGFLOOR_DDS_PROFILE=magfloor_lan", "MAGFLOOR_TEST_DDS_PROFILE=magfloor_lan", "MAGFLOOR_REALTIME=off"};
+    for (const auto& sec : installation_.stator().sections()) {
+      const std::string id = std::to_string(sec.id());
+      amplifiers_.push_back(std::make_unique<Process>(bed_->on(
+          sec.host(), {bin_path("magfloor-amplifier"), "--installation", "magfloor-camera", "--section", id, "--instance",
+                       "amplifier/" + id, "--domain", domain(), "--dds-profile", "magfloor_lan"},
+          env_)));
+    }
+    const auto on = run_ctl_idempotent({"--installation", "magfloor-camera", "drives", "on"}, 10, 60s,
+                                       bed_->on("control", {}, env_));
+    ASSERT_EQ(on.exit_code, 0) << on.output;
+    writer_ = std::make_unique<Process>(
+        bed_->on("control", {test_bin_path("mf-dds-peer"), "publish-targets", domain(), "8"}, env_));
+    for (int s = 0; s < 8; ++s)
+      ASSERT_TRUE(amplifiers_[s]->wait_for_output("section " + std::to_string(s) + ": idle -> active", 30s))
+          << amplifiers_[s]->output();
+  }
+  void TearDown() override {
+    writer_.reset();
+    amplifiers_.clear();
+    bed_.reset();
+  }
+  static std::string domain() { return std::to_string(test_domain_id()); }
+
+  // Seconds since local midnight of the first log line containing `text` ("15:19:50.227 error [...] ..."), or -1.
+  static double logged_at(const std::string& log, const std::string& text) {
+    const auto at = log.find(text);
+    if (at == std::string::npos) return -1;
+    const auto line = log.rfind('\n', at);
+    const std::string stamp = log.substr(line == std::string::npos ? 0 : line + 1, 12);
+    int h = 0, m = 0;
+    double sec = 0;
+    if (std::sscanf(stamp.c_str(), "%d:%d:%lf", &h, &m, &sec) != 3) return -1;
+    return h * 3600.0 + m * 60.0 + sec;
+  }
+  static double now_of_day() {
+    const int64_t ns = dds::wall_ns();
+    const time_t t = static_cast<time_t>(ns / 1'000'000'000);
+    tm local{};
+    localtime_r(&t, &local);
+    return local.tm_hour * 3600.0 + local.tm_min * 60.0 + local.tm_sec + static_cast<double>(ns % 1'000'000'000) * 1e-9;
+  }
+
+  config::Installation installation_;
+  std::unique_ptr<TestBed> bed_;
+  std::vector<std::string> env_;
+  std::vector<std::unique_ptr<Process>> amplifiers_;
+  std::unique_ptr<Process> writer_;
+};
+
+TEST_F(MagFloorRacks, ACutLinkFailsOnlyThatSectionSafe) {
+  bed_->cut("rack5");
+  ASSERT_TRUE(amplifiers_[5]->wait_for_output("section 5 fail-safe", 5s)) << amplifiers_[5]->output();
+  std::this_thread::sleep_for(1s);
+  for (int s = 0; s < 8; ++s)
+    if (s != 5) EXPECT_EQ(amplifiers_[s]->output().find("fail-safe"), std::string::npos) << amplifiers_[s]->output();
+  // Plugged back in, the section follows its targets again (the writer re-enables every 0.5 s).
+  bed_->restore("rack5");
+  EXPECT_TRUE(amplifiers_[5]->wait_for_output("section 5: failsafe -> active", 10s)) << amplifiers_[5]->output();
+}
+
+TEST_F(MagFloorRacks, ADeadWriterFailsEverySectionSafeWithinTheDeadline) {
+  std::this_thread::sleep_for(1s);
+  const double killed = now_of_day();
+  writer_->signal(SIGKILL);
+  const double deadline_s = installation_.amplifier().target_deadline_s();
+  for (int s = 0; s < 8; ++s) {
+    const std::string text = "section " + std::to_string(s) + " fail-safe";
+    ASSERT_TRUE(amplifiers_[s]->wait_for_output(text, 5s)) << amplifiers_[s]->output();
+    const double after_s = logged_at(amplifiers_[s]->output(), text) - killed;
+    RecordProperty("section" + std::to_string(s) + "_failsafe_after_ms", std::to_string(after_s * 1e3));
+    std::printf("section %d: fail-safe %.0f ms after the writer died (deadline %.0f ms)\n", s, after_s * 1e3,
+                deadline_s * 1e3);
+    // The deadline, plus the log's 1 ms resolution and a margin for eight processes on two cores.
+    EXPECT_LT(after_s, deadline_s + 0.015) << "section " << s;
+    EXPECT_GT(after_s, deadline_s - 0.002) << "section " << s;
+  }
 }
 
 }  // namespace
