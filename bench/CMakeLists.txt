@@ -10,3 +10,11 @@ magfloor_benchmark(sensing_bench SOURCES sensing_bench.cpp DEPS magfloor_sensing
 target_compile_definitions(sensing_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
 magfloor_benchmark(harness_bench SOURCES harness_bench.cpp DEPS magfloor_harness magfloor_config)
 target_compile_definitions(harness_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
+
+# Pose -> coil target across processes and hosts (issue 10): the probe processes live in tests/, the table here.
+add_executable(mf-latency-probe latency/latency_probe_main.cpp)
+target_link_libraries(mf-latency-probe PRIVATE magfloor_dds magfloor_control magfloor_config magfloor_warnings)
+target_compile_definitions(mf-latency-probe PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
+set_target_properties(mf-latency-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+magfloor_benchmark(latency_bench SOURCES latency_bench.cpp DEPS magfloor_test_support)
+add_dependencies(latency_bench mf-latency-probe)
