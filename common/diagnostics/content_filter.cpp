@@ -139,16 +139,8 @@ class Parser {
   size_t pos_ = 0;
 };
 
-bool compare(double a, const std::string& op, double b) {
-  if (op == "=") return a == b;
-  if (op == "!=") return a != b;
-  if (op == "<") return a < b;
-  if (op == "<=") return a <= b;
-  if (op == ">") return a > b;
-  return a >= b;
-}
-
-bool compare(const std::string& a, const std::string& op, const std::string& b) {
+template <class T>
+bool compare(const T& a, const std::string& op, const T& b) {
   if (op == "=") return a == b;
   if (op == "!=") return a != b;
   if (op == "<") return a < b;
@@ -167,8 +159,8 @@ bool evaluate(const Node& n, const Fields& sample) {
   const Field* f = find_field(sample, n.field);
   if (!f) return false;
   if (n.kind == Node::Kind::kTruth) return value_number(f->value) != 0;
-  if (n.literal_is_text) return compare(value_text(f->value), n.op, n.text);
-  return compare(value_number(f->value), n.op, n.number);
+  if (n.literal_is_text) return compare<std::string>(value_text(f->value), n.op, n.text);
+  return compare<double>(value_number(f->value), n.op, n.number);
 }
 
 void collect_fields(const Node& n, std::vector<std::string>& out) {

@@ -99,22 +99,18 @@ void DomainGraph::on_participant_discovery(fdds::DomainParticipant*, rtps::Parti
   }
 }
 
-void DomainGraph::on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
-  EndpointEntry e = endpoint(info.info);
+void DomainGraph::update_endpoint(std::map<std::string, EndpointEntry>& all, EndpointEntry e, bool removed) {
   std::lock_guard lock(mutex_);
-  if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER)
-    writers_.erase(e.guid);
-  else
-    remember(writers_, std::move(e));
+  if (removed) all.erase(e.guid);
+  else remember(all, std::move(e));
+}
+
+void DomainGraph::on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
+  update_endpoint(writers_, endpoint(info.info), info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER);
 }
 
 void DomainGraph::on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) {
-  EndpointEntry e = endpoint(info.info);
-  std::lock_guard lock(mutex_);
-  if (info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER)
-    readers_.erase(e.guid);
-  else
-    remember(readers_, std::move(e));
+  update_endpoint(readers_, endpoint(info.info), info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER);
 }
 
 void DomainGraph::on_type_discovery(fdds::DomainParticipant*, const rtps::SampleIdentity&,

@@ -94,6 +94,7 @@ class DomainGraph : public eprosima::fastdds::dds::DomainParticipantListener {
  private:
   bool is_self(const std::string& guid_prefix) const { return !self_.empty() && guid_prefix == self_; }
   std::vector<EndpointEntry> endpoints(const std::map<std::string, EndpointEntry>& all) const;
+  void update_endpoint(std::map<std::string, EndpointEntry>& all, EndpointEntry e, bool removed);
 
   mutable std::mutex mutex_;
   std::string self_;

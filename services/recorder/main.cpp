@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "common/introspection/recorder.hpp"
+#include "common/service/dds_options.hpp"
 #include "common/service/fastdds_log.hpp"
 
 namespace {
@@ -25,22 +26,15 @@ int main(int argc, char** argv) {
   mf::introspection::RecorderOptions options;
   std::string topics = "mf/*";
   std::string out = "recordings";
-  uint32_t domain = 0;
-  std::string profile = "magfloor_localhost";
   double max_file_mb = 256;
   double report_s = 10;
-  if (const char* d = std::getenv("MAGFLOOR_DOMAIN"); d && *d) domain = static_cast<uint32_t>(std::atoi(d));
-  if (const char* p = std::getenv("MAGFLOOR_DDS_PROFILE"); p && *p) profile = p;
   CLI::App app{"magfloor-recorder: record DDS topics to CSV, one file per topic, one column per field"};
   app.add_option("--topics", topics, "comma-separated topic globs")->capture_default_str();
   app.add_option("--out", out, "output directory")->capture_default_str();
   app.add_flag("--on-run", options.on_run, "record only while the planner's log_run is set, one directory per run");
   app.add_option("--max-file-mb", max_file_mb, "rotate a topic's file past this size")->capture_default_str();
   app.add_option("--format", options.format, "file format (csv)")->capture_default_str();
-  app.add_option("--domain", domain, "DDS domain id ($MAGFLOOR_DOMAIN)")->capture_default_str();
-  app.add_option("--dds-profile", profile, "participant profile ($MAGFLOOR_DDS_PROFILE)")->capture_default_str();
-  app.add_option("--qos", options.observer.participant.qos_file, "Fast DDS XML profiles file");
-  app.add_option("--discovery-server", options.observer.participant.discovery_server, "ip:port of a discovery server");
+  mf::service::add_dds_options(app, options.observer.participant);
   app.add_option("--report", report_s, "seconds between progress lines (0: only at the end)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   signal(SIGINT, on_signal);
@@ -50,8 +44,6 @@ int main(int argc, char** argv) {
   options.topics = mf::diagnostics::TopicPattern(topics);
   options.out_dir = out;
   options.max_file_bytes = static_cast<uint64_t>(max_file_mb * 1024 * 1024);
-  options.observer.participant.domain_id = domain;
-  options.observer.participant.profile = profile;
   options.observer.participant.name = "recorder/" + std::to_string(getpid());
   try {
     mf::introspection::Recorder recorder(options);

@@ -25,6 +25,7 @@
 #include "common/config/loader.hpp"
 #include "common/dds/clock.hpp"
 #include "common/introspection/spy.hpp"
+#include "common/service/dds_options.hpp"
 #include "common/service/fastdds_log.hpp"
 
 namespace {
@@ -37,10 +38,7 @@ std::atomic<bool> g_interrupted{false};
 void on_sigint(int) { g_interrupted = true; }
 
 struct Options {
-  uint32_t domain = 0;
-  std::string profile = "magfloor_localhost";
-  std::string qos_file;
-  std::string discovery_server;
+  mf::dds::ParticipantOptions participant;
   std::string topics;
   std::string where;
   bool json = false;
@@ -266,13 +264,8 @@ int interactive(Session& session) {
 
 int main(int argc, char** argv) {
   Options o;
-  if (const char* d = std::getenv("MAGFLOOR_DOMAIN"); d && *d) o.domain = static_cast<uint32_t>(std::atoi(d));
-  if (const char* p = std::getenv("MAGFLOOR_DDS_PROFILE"); p && *p) o.profile = p;
   CLI::App app{"magfloor-spy: participants, topics, rates, health and samples of a MagFloor DDS domain"};
-  app.add_option("--domain", o.domain, "DDS domain id ($MAGFLOOR_DOMAIN)")->capture_default_str();
-  app.add_option("--dds-profile", o.profile, "participant profile ($MAGFLOOR_DDS_PROFILE)")->capture_default_str();
-  app.add_option("--qos", o.qos_file, "Fast DDS XML profiles file");
-  app.add_option("--discovery-server", o.discovery_server, "ip:port of a Fast DDS discovery server");
+  mf::service::add_dds_options(app, o.participant);
   app.add_option("--topics", o.topics, "only these topics: comma-separated globs");
   app.add_option("--where", o.where, "only samples matching this expression");
   app.add_flag("--json", o.json, "JSON output");
@@ -289,10 +282,7 @@ int main(int argc, char** argv) {
 
   try {
     mf::introspection::SpyOptions options;
-    options.participant.domain_id = o.domain;
-    options.participant.profile = o.profile;
-    options.participant.qos_file = o.qos_file;
-    options.participant.discovery_server = o.discovery_server;
+    options.participant = o.participant;
     options.participant.name = "spy/" + std::to_string(getpid());
     Spy spy(options);
     spy.set_topic_filter(mf::diagnostics::TopicPattern(o.topics));

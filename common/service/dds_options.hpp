@@ -1,0 +1,23 @@
+#pragma once
+// The DDS options of a tool that is not a service (the spy, the recorder): --domain, --dds-profile, --qos and
+// --discovery-server, defaulting to $MAGFLOOR_DOMAIN, $MAGFLOOR_DDS_PROFILE and $MAGFLOOR_DISCOVERY_SERVER as
+// magfloorctl's do.
+#include <cstdlib>
+
+#include <CLI/CLI.hpp>
+
+#include "common/dds/participant.hpp"
+
+namespace mf::service {
+
+inline void add_dds_options(CLI::App& app, dds::ParticipantOptions& o) {
+  if (const char* d = std::getenv("MAGFLOOR_DOMAIN"); d && *d) o.domain_id = static_cast<uint32_t>(std::atoi(d));
+  if (const char* p = std::getenv("MAGFLOOR_DDS_PROFILE"); p && *p) o.profile = p;
+  if (const char* s = std::getenv("MAGFLOOR_DISCOVERY_SERVER"); s && *s) o.discovery_server = s;
+  app.add_option("--domain", o.domain_id, "DDS domain id ($MAGFLOOR_DOMAIN)")->capture_default_str();
+  app.add_option("--dds-profile", o.profile, "participant profile ($MAGFLOOR_DDS_PROFILE)")->capture_default_str();
+  app.add_option("--qos", o.qos_file, "Fast DDS XML profiles file");
+  app.add_option("--discovery-server", o.discovery_server, "ip:port of a discovery server ($MAGFLOOR_DISCOVERY_SERVER)");
+}
+
+}  // namespace mf::service
