@@ -14,11 +14,17 @@ struct Fixture {
   mf::stator::CoilMap map = mf::stator::CoilMap::from_config(inst.stator());
   mf::control::Controller c;
   mf::control::ControllerInputs in;
+  std::vector<int> sections;
+  // Every section reports active each cycle, as the amplifiers' feedback does (a silent one shuts the mover off).
+  void report_sections() {
+    for (int id : sections) c.set_section_report(id, mf::control::SectionReport::kActive);
+  }
 
   explicit Fixture(bool estimator) {
     auto s = mf::control::controller_settings(inst);
     s.estimator_enabled = estimator;
     c.configure(s, &model, &map);
+    for (const auto& sec : inst.stator().sections()) sections.push_back(static_cast<int>(sec.id()));
     in.pose_valid = in.reference_valid = true;
     in.reference << 0.21, -0.13, 0.006, 0.001, -0.001, 0.3;
     in.pose = in.reference;
@@ -32,6 +38,7 @@ struct Fixture {
     for (double f = 0; f < 2000; f += 0.5) {
       in.feedforward[2] = f;
       ++in.frame;
+      report_sections();
       if (c.update(in).allocation.saturated == n) return true;
     }
     return false;
@@ -47,12 +54,14 @@ void run(benchmark::State& state, bool estimator, int saturated) {
   int seen = 0;
   for (auto _ : state) {
     ++fx.in.frame;
+    fx.report_sections();
     const auto& out = fx.c.update(fx.in);
     seen = out.allocation.saturated;
     benchmark::DoNotOptimize(out.allocation.current_a.data());
   }
   state.counters["saturated"] = seen;
   state.counters["active_coils"] = fx.c.output().active.count;
+  if (fx.c.output().state != mf::control::ControllerState::kActive) state.SkipWithError("the controller shut off");
 }
 
 void BM_ControllerCycleMagFloor(benchmark::State& state) { run(state, false, 0); }

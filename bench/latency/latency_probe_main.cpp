@@ -83,6 +83,8 @@ int relay(uint32_t domain, bool with_controller) {
   in.reference << 0.21, -0.13, 0.006, 0.001, -0.001, 0.3;
   in.pose = in.reference;
   in.pose[2] += map.height_at(0.21, -0.13);
+  std::vector<int> sections;
+  for (const auto& sec : inst.stator().sections()) sections.push_back(static_cast<int>(sec.id()));
   controller.update(in);
   controller.enable_drives();
   controller.enable_control();
@@ -99,6 +101,7 @@ int relay(uint32_t domain, bool with_controller) {
     while (poses.take(pose)) {
       if (with_controller) {
         ++in.frame;
+        for (int id : sections) controller.set_section_report(id, mf::control::SectionReport::kActive);
         const auto& o = controller.update(in);
         for (int i = 0; i < 96; ++i) out.current_a()[i] = static_cast<float>(o.allocation.current_a[i % o.allocation.current_a.size()]);
       }

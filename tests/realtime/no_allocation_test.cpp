@@ -110,12 +110,15 @@ TEST(NoAllocation, ControllerCycleOnTheMagFloor) {
   c.update(in);
   c.enable_drives();
   ASSERT_EQ(c.enable_control(), "");
+  std::vector<int> sections;
+  for (const auto& sec : inst.stator().sections()) sections.push_back(static_cast<int>(sec.id()));
   size_t allocations = 0;
   int saturated = 0;
   {
     CountAllocations counter;
     for (int k = 0; k < 2000; ++k) {
       ++in.frame;
+      for (int id : sections) c.set_section_report(id, mf::control::SectionReport::kActive);  // as the feedback comes
       // Across a section boundary at 0.5 m/s, with a hard z push every 100 cycles to saturate coils.
       in.pose[0] = in.reference[0] = -0.4 + 0.0005 * k;
       in.reference_velocity[0] = 0.5;
