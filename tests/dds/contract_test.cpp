@@ -1,6 +1,7 @@
 // The DDS contract between real processes: every topic type crosses a process boundary intact, the section
 // filter delivers only the section asked for, and a dead writer is seen as a deadline miss and an mf/events record.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <signal.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "tests/dds/samples.hpp"
+#include "common/launch/spawn.hpp"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
@@ -112,8 +114,10 @@ TEST_F(ContractTest, DeadWriterIsADeadlineMissAndAnEventWithinThreePeriods) {
   EXPECT_LE(latency, 3 * deadline) << "event came "
                                    << std::chrono::duration_cast<std::chrono::microseconds>(latency).count() << " us after the kill";
   watcher.signal(SIGTERM);
-  ASSERT_NE(watcher.wait(5s), -1);
-  EXPECT_NE(watcher.output().find("deadline misses: "), std::string::npos);
+  const int status = watcher.wait(10s);
+  ASSERT_NE(status, -1) << watcher.output();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << mf::launch::describe_exit(status) << "\n" << watcher.output();
+  EXPECT_NE(watcher.output().find("deadline misses: "), std::string::npos) << watcher.output();
   EXPECT_EQ(watcher.output().find("deadline misses: 0\n"), std::string::npos) << watcher.output();
 }
 

@@ -93,6 +93,7 @@ int run_watch_targets(mf::dds::Participant& p) {
     }
   }
   std::printf("deadline misses: %llu\n", static_cast<unsigned long long>(reader.health().deadline_missed));
+  std::fflush(stdout);  // before the participant's teardown, so the line is there whatever happens in it
   return 0;
 }
 }  // namespace
