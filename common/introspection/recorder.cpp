@@ -10,20 +10,27 @@ namespace mf::introspection {
 Recorder::Recorder(const RecorderOptions& options) : options_(options), observer_(options.observer) {
   if (options.format != "csv")
     throw std::runtime_error("--format " + options.format + " is not supported yet (csv is)");
-  // Attached as each reader is made, so that no sample arrives before the recorder listens.
+  // Attached as each reader is made, so that no sample arrives before the recorder listens: the planner's state
+  // included, whose transient-local history may say a run is already logging.
   observer_.set_consumer_factory([this](const std::string& topic) -> TopicTap::Consumer {
-    if (!options_.topics.matches(topic)) return {};
-    std::lock_guard lock(mutex_);
-    recorded_.insert(topic);
-    return [this, topic](const diagnostics::SampleMeta& meta, const diagnostics::Fields& f) { on_sample(topic, meta, f); };
+    const bool record = options_.topics.matches(topic);
+    const bool run_state = options_.on_run && topic == dds::kPlannerStateTopic.name;
+    if (!record && !run_state) return {};
+    if (record) {
+      std::lock_guard lock(mutex_);
+      recorded_.insert(topic);
+    }
+    return [this, topic, record, run_state](const diagnostics::SampleMeta& meta, const diagnostics::Fields& f) {
+      if (run_state) on_planner_state(f);
+      if (record) on_sample(topic, meta, f);
+    };
   });
   if (!options.on_run) {
     log_ = std::make_unique<diagnostics::CsvLog>(options.out_dir, options.max_file_bytes);
     return;
   }
-  TopicTap* state = observer_.tap(std::string(dds::kPlannerStateTopic.name));
-  if (!state) throw std::runtime_error("--on-run: cannot read mf/planner/state (type not known)");
-  state->add_consumer([this](const diagnostics::SampleMeta&, const diagnostics::Fields& f) { on_planner_state(f); });
+  if (!observer_.tap(std::string(dds::kPlannerStateTopic.name)))
+    throw std::runtime_error("--on-run: cannot read mf/planner/state (type not known)");
 }
 
 Recorder::~Recorder() { close(); }

@@ -2,8 +2,6 @@
 // The spy's core: a participant that watches a domain and answers Fast DDS Spy's commands (participants, writers,
 // readers, topics, show) plus health against deploy/topics.textproto. The magfloor-spy binary is its shell
 // (command line, prompt); tests drive it through that binary.
-#include <atomic>
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -11,10 +9,8 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "common/config/topic_table.pb.h"
 #include "common/diagnostics/content_filter.hpp"
 #include "common/diagnostics/topic_health.hpp"
 #include "common/diagnostics/topic_pattern.hpp"
