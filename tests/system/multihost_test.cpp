@@ -46,6 +46,27 @@ std::string host_of(const std::string& instance, const config::Installation& ins
   return "control";
 }
 
+// Seconds since local midnight of the first log line containing `text` ("15:19:50.227 error [...] ..."), or -1.
+double logged_at(const std::string& log, const std::string& text) {
+  const auto at = log.find(text);
+  if (at == std::string::npos) return -1;
+  const auto line = log.rfind('\n', at);
+  const std::string stamp = log.substr(line == std::string::npos ? 0 : line + 1, 12);
+  int h = 0, m = 0;
+  double sec = 0;
+  if (std::sscanf(stamp.c_str(), "%d:%d:%lf", &h, &m, &sec) != 3) return -1;
+  return h * 3600.0 + m * 60.0 + sec;
+}
+
+// Now, on the same clock as the services' log lines.
+double now_of_day() {
+  const int64_t ns = dds::wall_ns();
+  const time_t t = static_cast<time_t>(ns / 1'000'000'000);
+  tm local{};
+  localtime_r(&t, &local);
+  return local.tm_hour * 3600.0 + local.tm_min * 60.0 + local.tm_sec + static_cast<double>(ns % 1'000'000'000) * 1e-9;
+}
+
 class MultiHost : public ::testing::Test {
  protected:
   void start(Discovery discovery) {
@@ -214,11 +235,18 @@ TEST_F(MultiHost, KillingTheControllerLeavesEverySectionAtZeroAmps) {
   start(Discovery::kMulticast);
   json last;
   ASSERT_TRUE(wait_levitating(0, 0, 0.2, 60s, &last)) << last.dump() << "\n" << logs();
+  const double killed = now_of_day();
   process("controller/0").signal(SIGKILL);
+  const double deadline_s = installation_.amplifier().target_deadline_s();
   for (const auto& s : installation_.stator().sections()) {
     const std::string id = std::to_string(s.id());
-    EXPECT_TRUE(process("amplifier/" + id).wait_for_output("section " + id + " fail-safe", 5s))
-        << process("amplifier/" + id).output();
+    const std::string text = "section " + id + " fail-safe";
+    ASSERT_TRUE(process("amplifier/" + id).wait_for_output(text, 5s)) << process("amplifier/" + id).output();
+    // The amplifier's own deadline, on its own host: the log's 1 ms resolution and two cores' margin on top.
+    const double after_s = logged_at(process("amplifier/" + id).output(), text) - killed;
+    std::printf("section %s: fail-safe %.0f ms after the controller was killed (deadline %.0f ms)\n", id.c_str(),
+                after_s * 1e3, deadline_s * 1e3);
+    EXPECT_LT(after_s, deadline_s + 0.015) << "section " << id;
   }
   // What the sections report: every one fail-safe at 0 A.
   const auto until = std::chrono::steady_clock::now() + 10s;
@@ -269,25 +297,6 @@ class MagFloorRacks : public ::testing::Test {
     bed_.reset();
   }
   static std::string domain() { return std::to_string(test_domain_id()); }
-
-  // Seconds since local midnight of the first log line containing `text` ("15:19:50.227 error [...] ..."), or -1.
-  static double logged_at(const std::string& log, const std::string& text) {
-    const auto at = log.find(text);
-    if (at == std::string::npos) return -1;
-    const auto line = log.rfind('\n', at);
-    const std::string stamp = log.substr(line == std::string::npos ? 0 : line + 1, 12);
-    int h = 0, m = 0;
-    double sec = 0;
-    if (std::sscanf(stamp.c_str(), "%d:%d:%lf", &h, &m, &sec) != 3) return -1;
-    return h * 3600.0 + m * 60.0 + sec;
-  }
-  static double now_of_day() {
-    const int64_t ns = dds::wall_ns();
-    const time_t t = static_cast<time_t>(ns / 1'000'000'000);
-    tm local{};
-    localtime_r(&t, &local);
-    return local.tm_hour * 3600.0 + local.tm_min * 60.0 + local.tm_sec + static_cast<double>(ns % 1'000'000'000) * 1e-9;
-  }
 
   config::Installation installation_;
   std::unique_ptr<TestBed> bed_;
