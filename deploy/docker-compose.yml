@@ -28,7 +28,7 @@ services:
     <<: *magfloor
     command: ["magfloor-supervisor", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^supervisor +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^supervisor +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -37,7 +37,7 @@ services:
     <<: *magfloor
     command: ["magfloor-camera-gw", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^camera-gw +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^camera-gw +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -51,7 +51,7 @@ services:
     depends_on: [camera-gw]
     command: ["magfloor-sim", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^sim +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^sim +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -60,7 +60,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "0", "--instance", "amplifier/0", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/0 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/0 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -69,7 +69,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "1", "--instance", "amplifier/1", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/1 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/1 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -78,7 +78,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "2", "--instance", "amplifier/2", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/2 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/2 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -87,7 +87,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "3", "--instance", "amplifier/3", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/3 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/3 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -96,7 +96,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "4", "--instance", "amplifier/4", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/4 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/4 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -105,7 +105,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "5", "--instance", "amplifier/5", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/5 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/5 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -114,7 +114,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "6", "--instance", "amplifier/6", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/6 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/6 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -123,7 +123,7 @@ services:
     <<: *magfloor
     command: ["magfloor-amplifier", "--section", "7", "--instance", "amplifier/7", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^amplifier/7 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^amplifier/7 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -132,7 +132,7 @@ services:
     <<: *magfloor
     command: ["magfloor-pose-fusion", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^pose-fusion +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^pose-fusion +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -141,7 +141,7 @@ services:
     <<: *magfloor
     command: ["magfloor-controller", "--mover", "0", "--instance", "controller/0", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^controller/0 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^controller/0 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
@@ -150,7 +150,7 @@ services:
     <<: *magfloor
     command: ["magfloor-planner", "--mover", "0", "--instance", "planner/0", "--installation", "${MAGFLOOR_INSTALLATION:-magfloor-camera}", "--domain", "${MAGFLOOR_DOMAIN:-0}", "--dds-profile", "magfloor_lan"]
     healthcheck:
-      test: ["CMD-SHELL", "magfloorctl services --timeout 3 | grep -Eiq '^planner/0 +(active|configured)'"]
+      test: ["CMD-SHELL", "magfloorctl services --domain $$MAGFLOOR_DOMAIN --timeout 3 | grep -Eiq '^planner/0 +(active|configured)'"]
       interval: 10s
       timeout: 8s
       retries: 3
