@@ -1,7 +1,6 @@
 #include "common/introspection/domain_graph.hpp"
 
 #include <set>
-#include <sstream>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
@@ -12,6 +11,7 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "common/dds/clock.hpp"
+#include "common/introspection/id_text.hpp"
 
 namespace mf::introspection {
 namespace fdds = eprosima::fastdds::dds;
@@ -20,26 +20,18 @@ namespace ft = eprosima::fastrtps::types;
 
 namespace {
 
-template <class T>
-std::string text(const T& value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-
 template <class Qos>
 void fill_qos(EndpointEntry& e, const Qos& qos) {
   e.reliable = qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS;
   e.transient_local = qos.m_durability.kind != fdds::VOLATILE_DURABILITY_QOS;
-  const auto& p = qos.m_deadline.period;
-  e.deadline_s = p == eprosima::fastrtps::c_TimeInfinite ? 0 : p.seconds + p.nanosec * 1e-9;
+  e.deadline_s = period_s(qos.m_deadline.period);
 }
 
 template <class ProxyData>
 EndpointEntry endpoint(const ProxyData& d) {
   EndpointEntry e;
-  e.guid = text(d.guid());
-  e.participant_guid_prefix = text(d.guid().guidPrefix);
+  e.guid = id_text(d.guid());
+  e.participant_guid_prefix = id_text(d.guid().guidPrefix);
   e.topic = d.topicName().to_string();
   e.type_name = d.typeName().to_string();
   fill_qos(e, d.m_qos);
@@ -72,7 +64,7 @@ void DomainGraph::set_self(const std::string& guid_prefix) {
 }
 
 void DomainGraph::on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) {
-  const std::string prefix = text(info.info.m_guid.guidPrefix);
+  const std::string prefix = id_text(info.info.m_guid.guidPrefix);
   std::lock_guard lock(mutex_);
   if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
       info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
@@ -213,11 +205,6 @@ std::vector<TopicSummary> DomainGraph::topics() const {
     out.push_back(std::move(t));
   }
   return out;
-}
-
-bool DomainGraph::discovered_type(const std::string& type_name) const {
-  std::lock_guard lock(mutex_);
-  return discovered_.count(type_name) > 0;
 }
 
 std::optional<TypeEntry> DomainGraph::type(const std::string& type_name) const {

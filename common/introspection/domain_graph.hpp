@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/common/Time_t.h>
 #include <fastrtps/types/DynamicTypePtr.h>
 #include <fastrtps/types/TypeObject.h>
 
@@ -24,6 +25,11 @@ struct ParticipantEntry {
   std::string user;
   std::string address;  // first unicast metatraffic locator
 };
+
+// A QoS period in seconds; 0 for an infinite one (no deadline).
+inline double period_s(const eprosima::fastrtps::Duration_t& period) {
+  return period == eprosima::fastrtps::c_TimeInfinite ? 0 : static_cast<double>(period.to_ns()) * 1e-9;
+}
 
 struct EndpointEntry {
   std::string guid;
@@ -70,7 +76,6 @@ class DomainGraph : public eprosima::fastdds::dds::DomainParticipantListener {
 
   // The type a writer announced, or else the one compiled into this program (the project's IDL), or nothing.
   std::optional<TypeEntry> type(const std::string& type_name) const;
-  bool discovered_type(const std::string& type_name) const;
   // Asks the writers of types announced only by TypeInformation for them (the type lookup service). Call from
   // a thread of the caller's, never from a discovery callback.
   void resolve_pending(eprosima::fastdds::dds::DomainParticipant* participant);

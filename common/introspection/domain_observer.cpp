@@ -1,22 +1,14 @@
 #include "common/introspection/domain_observer.hpp"
 
-#include <sstream>
 
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include "common/config/loader.hpp"
 #include "common/dds/clock.hpp"
+#include "common/introspection/id_text.hpp"
 
 namespace mf::introspection {
 namespace fdds = eprosima::fastdds::dds;
-
-namespace {
-std::string guid_prefix_text(const fdds::DomainParticipant* p) {
-  std::ostringstream s;
-  s << p->guid().guidPrefix;
-  return s.str();
-}
-}  // namespace
 
 DomainObserver::DomainObserver(const ObserverOptions& options) : options_(options) {
   table_ = config::load_topic_table(options.topic_table.empty() ? config::default_topic_table_file()
@@ -25,12 +17,12 @@ DomainObserver::DomainObserver(const ObserverOptions& options) : options_(option
   dds::ParticipantOptions p = options.participant;
   p.listener = graph_.get();
   participant_ = std::make_unique<dds::Participant>(p);
-  graph_->set_self(guid_prefix_text(participant_->get()));
+  graph_->set_self(id_text(participant_->get()->guid().guidPrefix));
   for (const auto& t : table_.topic()) {
     fdds::DataReaderQos qos;
     if (participant_->subscriber()->get_datareader_qos_from_profile(t.reader_profile(), qos) == ReturnCode_t::RETCODE_OK &&
-        !(qos.deadline().period == eprosima::fastrtps::c_TimeInfinite))
-      deadline_s_[t.name()] = qos.deadline().period.seconds + qos.deadline().period.nanosec * 1e-9;
+        period_s(qos.deadline().period) > 0)
+      deadline_s_[t.name()] = period_s(qos.deadline().period);
   }
 }
 

@@ -76,7 +76,7 @@ std::map<std::string, TopicRecord> Recorder::totals() const {
   const int64_t now = dds::wall_ns();
   observer_.for_each_tap([&](const std::string& topic, TopicTap& tap) {
     if (!recorded.count(topic)) return;
-    out[topic].dropped = tap.stats(now).lost + tap.health().samples_lost;
+    out[topic].dropped = tap.stats(now).lost + tap.health().samples_lost + tap.undecodable();
   });
   return out;
 }
@@ -86,11 +86,6 @@ std::string Recorder::summary() const {
   for (const auto& [topic, t] : totals())
     text += fmt::format("{}: {} samples written, {} dropped\n", topic, t.rows, t.dropped);
   return text.empty() ? "no topic recorded\n" : text;
-}
-
-bool Recorder::recording() const {
-  std::lock_guard lock(mutex_);
-  return log_ != nullptr;
 }
 
 void Recorder::close() {

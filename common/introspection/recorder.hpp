@@ -28,7 +28,7 @@ struct RecorderOptions {
 
 struct TopicRecord {
   uint64_t rows = 0;
-  uint64_t dropped = 0;  // sequence gaps plus samples DDS reported lost
+  uint64_t dropped = 0;  // sequence gaps, samples DDS reported lost, and samples whose bytes did not decode
 };
 
 class Recorder {
@@ -43,7 +43,6 @@ class Recorder {
   // One line per topic: rows written and dropped.
   std::string summary() const;
   int runs_started() const { return runs_started_.load(); }
-  bool recording() const;
   // Flushes and closes the current files.
   void close();
 

@@ -1,6 +1,5 @@
 #include "common/introspection/topic_tap.hpp"
 
-#include <sstream>
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -14,6 +13,7 @@
 
 #include "common/dds/clock.hpp"
 #include "common/introspection/dynamic_fields.hpp"
+#include "common/introspection/id_text.hpp"
 #include "common/introspection/raw_type.hpp"
 
 namespace mf::introspection {
@@ -29,12 +29,6 @@ std::array<uint8_t, 16> bytes16(const eprosima::fastrtps::rtps::GUID_t& guid) {
   std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, out.begin());
   std::copy(guid.entityId.value, guid.entityId.value + 4, out.begin() + 12);
   return out;
-}
-
-std::string guid_text(const eprosima::fastrtps::rtps::GUID_t& guid) {
-  std::ostringstream s;
-  s << guid;
-  return s.str();
 }
 
 }  // namespace
@@ -88,8 +82,6 @@ TopicTap::TopicTap(dds::Participant& participant, const std::string& topic, cons
        << fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_incompatible_qos();
   reader_ = participant.subscriber()->create_datareader(t, qos, &listener_, mask);
   if (!reader_) throw dds::DdsError("could not create a reader on " + topic + " (QoS not consistent?)");
-  const auto& period = qos.deadline().period;
-  deadline_s_ = period == eprosima::fastrtps::c_TimeInfinite ? 0 : period.seconds + period.nanosec * 1e-9;
   thread_ = std::thread([this] { run(); });
 }
 
@@ -140,7 +132,7 @@ void TopicTap::run() {
       }
       flatten(*data, type_.type, fields);
       const diagnostics::SampleMeta meta{time_ns(info.source_timestamp), time_ns(info.reception_timestamp),
-                                         guid_text(id.writer_guid()), id.sequence_number().to64long()};
+                                         id_text(id.writer_guid()), id.sequence_number().to64long()};
       for (auto& [cid, consumer] : consumers_) consumer(meta, fields);
     }
   }

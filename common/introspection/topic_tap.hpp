@@ -55,7 +55,6 @@ class TopicTap {
   const TypeEntry& type() const { return type_; }
   diagnostics::StreamSnapshot stats(int64_t now_ns) const { return stats_.snapshot(now_ns); }
   dds::HealthSnapshot health() const { return listener_.health().snapshot(); }
-  double deadline_s() const { return deadline_s_; }
   uint64_t undecodable() const { return undecodable_.load(); }  // samples whose bytes did not decode by the type
 
  private:
@@ -65,7 +64,6 @@ class TopicTap {
   RawPubSubType* raw_ = nullptr;  // registered in the participant, which owns it
   std::string topic_;
   TypeEntry type_;
-  double deadline_s_ = 0;
   dds::ReaderHealthListener listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   diagnostics::StreamStats stats_;
