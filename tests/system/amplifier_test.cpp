@@ -14,6 +14,7 @@
 #include "common/dds/reader.hpp"
 #include "systemPubSubTypes.h"
 #include "common/config/loader.hpp"
+#include "tests/support/failsafe_margin.hpp"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
@@ -130,14 +131,14 @@ TEST(Amplifiers, EightSectionsEachFollowTheirOwnTargetsAndFailSafeWhenTheWriterD
     ASSERT_NE(failsafe_ns[s], 0) << "section " << s << " never went fail-safe";
     ASSERT_NE(zero_ns[s], 0) << "section " << s << " never reached 0 A";
     EXPECT_TRUE(event[s]) << "section " << s << " published no event";
-    const double to_failsafe_ms = (failsafe_ns[s] - killed_ns) / 1e6;
-    const double ramp_ms = (zero_ns[s] - failsafe_ns[s]) / 1e6;
+    const double to_failsafe_ms = static_cast<double>(failsafe_ns[s] - killed_ns) / 1e6;
+    const double ramp_ms = static_cast<double>(zero_ns[s] - failsafe_ns[s]) / 1e6;
     RecordProperty("section" + std::to_string(s) + "_failsafe_ms_ramp_ms",
                    std::to_string(to_failsafe_ms) + " " + std::to_string(ramp_ms));
     // The installation's deadline, then 0 A within 2 ms (the ramp itself is held to 2 ms exactly in the section
     // controller's unit test). Measured here through the feedback (1 ms apart, 1.5 ms of bus delay) of eight
-    // processes sharing two cores with this test: generous margins, the figures are recorded.
-    EXPECT_LT(to_failsafe_ms, deadline_ms() + 15.0) << "section " << s;
+    // processes sharing two cores with this test: generous margins (failsafe_margin.hpp), the figures are recorded.
+    EXPECT_LT(to_failsafe_ms, deadline_ms() + kFailsafeStallMarginS * 1e3) << "section " << s;
     EXPECT_LE(ramp_ms, 2.0 + 1.5 + 15.0) << "section " << s;
   }
   for (auto& a : amps) a->signal(SIGTERM);

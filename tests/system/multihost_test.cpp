@@ -25,6 +25,7 @@
 #include "common/dds/clock.hpp"
 #include "common/launch/launch_plan.hpp"
 #include "tests/support/ctl.hpp"
+#include "tests/support/failsafe_margin.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/testbed.hpp"
 
@@ -242,11 +243,11 @@ TEST_F(MultiHost, KillingTheControllerLeavesEverySectionAtZeroAmps) {
     const std::string id = std::to_string(s.id());
     const std::string text = "section " + id + " fail-safe";
     ASSERT_TRUE(process("amplifier/" + id).wait_for_output(text, 5s)) << process("amplifier/" + id).output();
-    // The amplifier's own deadline, on its own host: the log's 1 ms resolution and two cores' margin on top.
+    // The amplifier's own deadline, on its own host, with the log's 1 ms resolution and two cores' stalls on top.
     const double after_s = logged_at(process("amplifier/" + id).output(), text) - killed;
     std::printf("section %s: fail-safe %.0f ms after the controller was killed (deadline %.0f ms)\n", id.c_str(),
                 after_s * 1e3, deadline_s * 1e3);
-    EXPECT_LT(after_s, deadline_s + 0.015) << "section " << id;
+    EXPECT_LT(after_s, deadline_s + kFailsafeStallMarginS) << "section " << id;
   }
   // What the sections report: every one fail-safe at 0 A.
   const auto until = std::chrono::steady_clock::now() + 10s;
@@ -310,7 +311,9 @@ TEST_F(MagFloorRacks, ACutLinkFailsOnlyThatSectionSafe) {
   ASSERT_TRUE(amplifiers_[5]->wait_for_output("section 5 fail-safe", 5s)) << amplifiers_[5]->output();
   std::this_thread::sleep_for(1s);
   for (int s = 0; s < 8; ++s)
-    if (s != 5) EXPECT_EQ(amplifiers_[s]->output().find("fail-safe"), std::string::npos) << amplifiers_[s]->output();
+    if (s != 5) {
+      EXPECT_EQ(amplifiers_[s]->output().find("fail-safe"), std::string::npos) << amplifiers_[s]->output();
+    }
   // Plugged back in, the section follows its targets again (the writer re-enables every 0.5 s).
   bed_->restore("rack5");
   EXPECT_TRUE(amplifiers_[5]->wait_for_output("section 5: failsafe -> active", 10s)) << amplifiers_[5]->output();
@@ -328,8 +331,8 @@ TEST_F(MagFloorRacks, ADeadWriterFailsEverySectionSafeWithinTheDeadline) {
     RecordProperty("section" + std::to_string(s) + "_failsafe_after_ms", std::to_string(after_s * 1e3));
     std::printf("section %d: fail-safe %.0f ms after the writer died (deadline %.0f ms)\n", s, after_s * 1e3,
                 deadline_s * 1e3);
-    // The deadline, plus the log's 1 ms resolution and a margin for eight processes on two cores.
-    EXPECT_LT(after_s, deadline_s + 0.015) << "section " << s;
+    // The deadline, with the log's 1 ms resolution and eight processes' stalls on two cores on top.
+    EXPECT_LT(after_s, deadline_s + kFailsafeStallMarginS) << "section " << s;
     EXPECT_GT(after_s, deadline_s - 0.002) << "section " << s;
   }
 }
