@@ -37,6 +37,7 @@ mf::harness::ClosedLoop& Lab::levitate(bool estimator, double settle_s) {
   loop_->controller().set_estimator_enabled(estimator);
   loop_->run_for(settle_s);
   loop_->clear_samples();
+  loop_->clear_contacts();
   return *loop_;
 }
 
@@ -86,7 +87,7 @@ void Lab::hold(double s) {
 bool Lab::failed() const {
   const auto& out = loop_->controller().output();
   return out.state == mf::control::ControllerState::kShutOff || loop_->supply_tripped() ||
-         (out.state == mf::control::ControllerState::kActive && loop_->plant().truth().resting);
+         (out.state == mf::control::ControllerState::kActive && loop_->contacts().ongoing_s >= kLandedAfterS);
 }
 
 std::string Lab::failure() const {
@@ -94,7 +95,8 @@ std::string Lab::failure() const {
   if (out.state == mf::control::ControllerState::kShutOff)
     return std::string("shut off: ") + mf::control::shutoff_name(out.shutoff);
   if (loop_->supply_tripped()) return "a power supply tripped";
-  if (loop_->plant().truth().resting) return "the mover touched the stator";
+  if (loop_->contacts().ongoing_s >= kLandedAfterS)
+    return fmt::format("the mover landed on the stator (in contact {:.0f} ms without a break)", kLandedAfterS * 1e3);
   return "";
 }
 

@@ -1,10 +1,13 @@
 // §6.4's trajectories and motion range, and §7.2's state-estimator comparisons.
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include <fmt/format.h>
 
 #include "common/experiment/lab.hpp"
 #include "common/experiment/registry.hpp"
+#include "common/stator/coil_map.hpp"
 
 namespace mf::experiment {
 
@@ -51,6 +54,7 @@ struct Motion {
   bool completed = false;
   std::string failure;
   size_t first = 0, last = 0;
+  mf::harness::ContactRecord contacts;  // from lift-off, the way to the start included
 };
 
 // Levitates (with or without the estimator), moves to the start, then runs `body`; records where it ran.
@@ -61,12 +65,14 @@ Motion run_motion(Lab& lab, bool estimator, double x0, double y0, Body body) {
   lab.goal_xy(x0, y0);
   if (!lab.run_until_idle(30, 0.5)) {
     m.failure = "on the way to the start: " + lab.failure();
+    m.contacts = loop.contacts();
     lab.keep_run("failed-" + std::to_string(lab.loop().samples().size()));
     return m;
   }
   m.first = loop.samples().size();
   m.completed = body();
   m.last = loop.samples().size();
+  m.contacts = loop.contacts();
   if (!m.completed) {
     m.failure = lab.failure();
     lab.keep_run("failed-" + std::to_string(m.last));
@@ -108,15 +114,63 @@ Motion full_rectangle(Lab& lab, double speed, bool estimator) {
   return shape(lab, estimator, -st.travel_limit_x_m(), -st.travel_limit_y_m(), q);
 }
 
-// Spins yaw from `from` to `to` (rad) at `speed` and `acceleration`, `turns` times back and forth.
-Motion yaw_ramps(Lab& lab, double from, double to, double speed, double acceleration, bool estimator, int ramps) {
+// Where the yaw runs spin (§6.4). Over a coil's centre, the thesis says, 45 deg of yaw puts many coil centres under
+// the array's gaps and the lift runs out; a full turn "is only possible at certain locations", where "the mover
+// center is between two coils" (Fig. 6.15): here the midpoint of the coil nearest the installation's start (the
+// lowest first on a tie) and its neighbour in x. Between four coils, where the floors start, is no better than
+// over one. The lasers' +-20 deg (Fig. 6.13) turn at the start: the thesis's (-38, -38) mm is its laser frame's
+// centre, and ours is centred on the origin, +-36 mm of travel about it.
+struct SpinSite {
+  double x_m, y_m;
+};
+
+SpinSite start_site(const Lab& lab) {
+  const auto& mover = lab.installation().movers(0);
+  return {mover.start_x_m(), mover.start_y_m()};
+}
+
+SpinSite above_a_coil(const Lab& lab) {
+  const auto map = mf::stator::CoilMap::from_config(lab.installation().stator());
+  const auto& mover = lab.installation().movers(0);
+  const Eigen::Vector2d start(mover.start_x_m(), mover.start_y_m());
+  auto rank = [&](const Eigen::Vector3d& c) {
+    return std::make_tuple(std::round((c.head<2>() - start).norm() * 1e4), c.x(), c.y());
+  };
+  const Eigen::Vector3d* best = nullptr;
+  for (const auto& coil : map.coils())
+    if (!best || rank(coil.center_in_global_m) < rank(*best)) best = &coil.center_in_global_m;
+  return {best->x(), best->y()};
+}
+
+SpinSite between_two_coils(const Lab& lab) {
+  const SpinSite c = above_a_coil(lab);
+  const auto map = mf::stator::CoilMap::from_config(lab.installation().stator());
+  double next_x = std::numeric_limits<double>::infinity();
+  for (const auto& coil : map.coils()) {
+    const auto& p = coil.center_in_global_m;
+    if (p.x() > c.x_m + 1e-3 && std::abs(p.y() - c.y_m) < 5e-3) next_x = std::min(next_x, p.x());
+  }
+  if (!std::isfinite(next_x)) throw std::runtime_error("no coil beside the one at the start: no site for a full turn");
+  return {0.5 * (c.x_m + next_x), c.y_m};
+}
+
+// At `site`, spins yaw from `from` to `to` (rad) at `speed` and `acceleration`, `ramps` times back and forth.
+Motion yaw_ramps(Lab& lab, SpinSite site, double from, double to, double speed, double acceleration, bool estimator,
+                 int ramps) {
   lab.set("planner.max_speed_rad_per_s", speed);
   lab.set("planner.acceleration_rad_per_s2", acceleration);
   auto& loop = lab.levitate(estimator);
   Motion m;
+  lab.goal_xy(site.x_m, site.y_m);
+  if (!lab.run_until_idle(30, 0.5)) {
+    m.failure = "on the way to the site: " + lab.failure();
+    m.contacts = loop.contacts();
+    return m;
+  }
   lab.goal(5, from);
   if (!lab.run_until_idle(60, 0.5)) {
     m.failure = "on the way to the start: " + lab.failure();
+    m.contacts = loop.contacts();
     return m;
   }
   m.first = loop.samples().size();
@@ -126,16 +180,40 @@ Motion yaw_ramps(Lab& lab, double from, double to, double speed, double accelera
     m.completed = lab.run_until_idle(60, 0.5);
   }
   m.last = loop.samples().size();
+  m.contacts = loop.contacts();
   if (!m.completed) m.failure = lab.failure();
   return m;
 }
 
+void note_touches(Lab& lab, const std::string& run, const Motion& m) {
+  if (m.contacts.touches == 0) return;
+  lab.note(fmt::format("{}: touched the stator {} times, {:.0f} ms in all, the longest {:.0f} ms", run,
+                       m.contacts.touches, m.contacts.total_s * 1e3, m.contacts.longest_s * 1e3));
+}
+
+// Whether the run finished (the thesis's criterion: no shut-off, no tripped supply; Lab::failed), and how it
+// touched the cover sheet on the way, which the thesis could not see: the scrapes counted, and the lowest point.
 void completed(Lab& lab, const Motion& m, const std::string& suffix = "") {
+  const std::string which = suffix.empty() ? "" : " (" + suffix.substr(1) + ")";
   lab.metric("completed" + suffix, m.completed ? 1 : 0, 1);
-  if (!m.completed) lab.note("did not complete" + (suffix.empty() ? "" : " (" + suffix.substr(1) + ")") + ": " + m.failure);
+  lab.metric("touches" + suffix, m.contacts.touches);
+  lab.metric("contact_ms" + suffix, m.contacts.total_s * 1e3);
+  if (std::isfinite(m.contacts.min_clearance_m)) lab.metric("min_clearance_mm" + suffix, mm(m.contacts.min_clearance_m));
+  if (!m.completed) lab.note("did not complete" + which + ": " + m.failure);
+  note_touches(lab, suffix.empty() ? "the run" : "the run" + which, m);
 }
 
 std::string speed_suffix(double speed) { return fmt::format("_{:.0f}mm_s", speed * 1e3); }
+
+// The speed tried before `v` in `speeds` (0 for the first).
+double best_before(const std::vector<double>& speeds, double v) {
+  double before = 0;
+  for (const double s : speeds) {
+    if (s == v) break;
+    before = s;
+  }
+  return before;
+}
 
 }  // namespace
 
@@ -194,9 +272,10 @@ void rectangle(Lab& lab) {
 void yaw_spin(Lab& lab) {
   Motion m;
   if (lab.is("prototype64-laser")) {  // Fig. 6.13: -20 to 20 deg at 75 deg/s, 200 deg/s^2
-    m = yaw_ramps(lab, -20 * kDeg, 20 * kDeg, 75 * kDeg, 200 * kDeg, false, 2);
+    m = yaw_ramps(lab, start_site(lab), -20 * kDeg, 20 * kDeg, 75 * kDeg, 200 * kDeg, false, 2);
   } else {  // Fig. 6.15 and 6.18: a full turn at 75 deg/s, 75 (prototype) or 100 (MagFloor) deg/s^2
-    m = yaw_ramps(lab, 0, 360 * kDeg, 75 * kDeg, (lab.is("magfloor-camera") ? 100 : 75) * kDeg, false, 2);
+    m = yaw_ramps(lab, between_two_coils(lab), 0, 360 * kDeg, 75 * kDeg, (lab.is("magfloor-camera") ? 100 : 75) * kDeg,
+                  false, 2);
   }
   const auto& s = lab.loop().samples();
   completed(lab, m);
@@ -217,7 +296,9 @@ void yaw_spin(Lab& lab) {
   lab.metric("mae_gamma_deg", deg(mean_abs(s, m.first, m.last, measured(5), reference(5), 0, at_constant_speed(s, 75 * kDeg, true))));
   lab.keep_run("yaw-spin");
   lab.plot("yaw_spin_axes", "axes", {"yaw-spin"}, "yaw ramps at 75 deg/s");
-  lab.note("yaw there and back at 75 deg/s from the installation's start position (§6.4).");
+  const SpinSite site = laser ? start_site(lab) : between_two_coils(lab);
+  lab.note(fmt::format("yaw there and back at 75 deg/s at ({:.1f}, {:.1f}) mm, {} (§6.4, Fig. 6.13/6.15).",
+                       mm(site.x_m), mm(site.y_m), laser ? "the start, +-20 deg" : "between two coils, a full turn"));
 }
 
 namespace {
@@ -275,7 +356,7 @@ void max_speed(Lab& lab) {
   const std::vector<double> spins{75, 150, 250, 360, 450};  // deg/s
   for (const bool est : {false, true}) {
     const std::string suffix = est ? "_with_estimator" : "_without_estimator";
-    double best = 0;
+    double best = 0, best_untouched = 0;
     for (const double v : speeds) {
       lab.progress(fmt::format("max-speed: x ramps at {:.0f} mm/s{}", v * 1e3, est ? " with the estimator" : ""));
       const Motion m = x_ramps(lab, v, est, 2);
@@ -284,26 +365,33 @@ void max_speed(Lab& lab) {
         break;
       }
       best = v;
+      if (m.contacts.touches == 0 && best_untouched == best_before(speeds, v)) best_untouched = v;
+      else note_touches(lab, fmt::format("x ramps at {:.0f} mm/s{}", v * 1e3, est ? " with the estimator" : ""), m);
       if (v == 1.0 && est) {
         lab.keep_run("xramp-1000mm_s-estimator");
         lab.plot("max_speed_xramp_axes", "axes", {"xramp-1000mm_s-estimator"}, "x ramps at 1000 mm/s with the estimator");
       }
     }
     lab.metric("max_speed_mm_s" + suffix, best * 1e3, est ? 1000 : 500);
-    double best_spin = 0;
+    lab.metric("max_speed_mm_s_untouched" + suffix, best_untouched * 1e3);
+    double best_spin = 0, best_spin_untouched = 0;
     for (const double w : spins) {
       lab.progress(fmt::format("max-speed: yaw at {:.0f} deg/s{}", w, est ? " with the estimator" : ""));
-      const Motion m = yaw_ramps(lab, 0, 720 * kDeg, w * kDeg, 500 * kDeg, est, 2);
+      const Motion m = yaw_ramps(lab, between_two_coils(lab), 0, 720 * kDeg, w * kDeg, 500 * kDeg, est, 2);
       if (!m.completed) {
         lab.note(fmt::format("yaw at {:.0f} deg/s{}: {}", w, est ? " with the estimator" : "", m.failure));
         break;
       }
       best_spin = w;
+      if (m.contacts.touches == 0 && best_spin_untouched == best_before(spins, w)) best_spin_untouched = w;
+      else note_touches(lab, fmt::format("yaw at {:.0f} deg/s{}", w, est ? " with the estimator" : ""), m);
     }
     lab.metric("max_yaw_speed_deg_s" + suffix, best_spin, est ? 360 : 75);
+    lab.metric("max_yaw_speed_deg_s_untouched" + suffix, best_spin_untouched);
   }
   lab.note("x ramps over +-1030 mm (there and back) at 2500 mm/s^2, and yaw two turns each way at 500 deg/s^2 (§7.2), "
-           "at rising speeds until one fails: a shut-off, a tripped supply or the mover touching the stator.");
+           "at rising speeds until one fails (the thesis's criterion: a shut-off or a tripped supply; here also a landing, "
+           "50 ms in contact); *_untouched is the highest speed before the first that touched the stator at all.");
 }
 
 void estimator(Lab& lab) {

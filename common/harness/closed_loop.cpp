@@ -109,6 +109,22 @@ void ClosedLoop::step() {
     now_ns_ += step_ns_;
     sense();
   }
+  count_contact();
+}
+
+void ClosedLoop::count_contact() {
+  if (controller_.output().state != mf::control::ControllerState::kActive) return;
+  const auto& truth = plant_->truth();
+  contacts_.min_clearance_m = std::min(contacts_.min_clearance_m, truth.clearance_m);
+  if (!truth.resting) {
+    contacts_.ongoing_s = 0;
+    return;
+  }
+  const double period_s = static_cast<double>(step_ns_ * plant_steps_per_cycle_) * 1e-9;
+  if (contacts_.ongoing_s == 0) ++contacts_.touches;
+  contacts_.ongoing_s += period_s;
+  contacts_.total_s += period_s;
+  contacts_.longest_s = std::max(contacts_.longest_s, contacts_.ongoing_s);
 }
 
 void ClosedLoop::run_for(double seconds) {

@@ -11,6 +11,7 @@
 // each cycle's coil currents 0.2 ms into it, the drives' rise time for small steps (§3.3.1). Sensor frames reach
 // fusion at the plant step their delivery falls in.
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,6 +59,16 @@ struct Sample {
 
 using Samples = std::vector<Sample>;
 
+// The mover's touches of the cover sheet while the controller levitates it, from the plant's truth once per
+// controller period: a scrape the z loop lifts it off again, or, if it lasts, a landing.
+struct ContactRecord {
+  int touches = 0;          // separate episodes
+  double total_s = 0;       // time in contact, all episodes
+  double longest_s = 0;
+  double ongoing_s = 0;     // the episode going on now; 0 when clear
+  double min_clearance_m = std::numeric_limits<double>::infinity();  // the lowest point above the sheet
+};
+
 struct ClosedLoopOptions {
   uint64_t seed = 1;
   bool run_self_test = true;  // the amplifier test of §3.4.1 in start_up()
@@ -87,6 +98,8 @@ class ClosedLoop {
   const std::vector<Sample>& samples() const { return samples_; }
   void set_recording(bool on) { recording_ = on; }
   void clear_samples() { samples_.clear(); }
+  const ContactRecord& contacts() const { return contacts_; }
+  void clear_contacts() { contacts_ = ContactRecord{}; }
   bool supply_tripped() const;
   int section_count() const { return static_cast<int>(sections_.size()); }
 
@@ -97,6 +110,7 @@ class ClosedLoop {
   void apply_currents();
   void sense();
   void record();
+  void count_contact();
 
   mf::config::Installation inst_;
   std::shared_ptr<const mf::plant::PlantModels> models_;
@@ -132,6 +146,7 @@ class ClosedLoop {
   std::array<uint8_t, 1024> datagram_{};
   bool recording_ = true;
   std::vector<Sample> samples_;
+  ContactRecord contacts_;
 };
 
 }  // namespace mf::harness

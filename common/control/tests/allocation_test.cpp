@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "common/control/coil_selection.hpp"
 #include "common/control/tests/test_support.hpp"
 
 namespace mf::control {
@@ -120,6 +121,40 @@ TEST(Allocation, TooFewCoilsIsSingularNotGarbage) {
   const auto& r = a.allocate(g, 2, w);  // two coils cannot make six independent components
   EXPECT_EQ(r.status, AllocationStatus::kSingular);
   EXPECT_EQ(r.current_a.cwiseAbs().maxCoeff(), 0.0);
+}
+
+// §6.4: "infinite rotation is not possible" with the mover's centre over a coil's centre, since at 45 deg of yaw "many
+// of the coil centers would align with gaps in the Halbach array", while "between two coils sufficient levitation
+// force can be provided throughout the entire 360 deg rotation". The same holds between four coils (where the
+// prototype's and the MagFloor's origins are). The coils the controller selects on the prototype, its model's Gamma.
+TEST(Allocation, AtFortyFiveDegreesOfYawOnlyBetweenTwoCoilsLifts) {
+  const auto inst = testing::installation("prototype64-camera");
+  const auto map = mf::stator::CoilMap::from_config(inst.stator());
+  CoilSelector selector;
+  selector.configure(&map, inst.controller().allocation().activation_square_m(), mf::magnetics::kMaxActiveCoils);
+  auto hover = [&](double x, double y, double yaw_deg) {
+    ActiveCoils active;
+    selector.select(x, y, yaw_deg * 3.14159265358979 / 180, active);
+    mf::magnetics::MoverPoseInGlobal pose;
+    pose.position_m = {x, y, 0.006};
+    pose.gamma_rad = yaw_deg * 3.14159265358979 / 180;
+    WrenchMatrix g;
+    mf::magnetics::harmonic_wrench_matrix(testing::harmonic_model(), pose, active.coils, g);
+    WrenchAllocator a;
+    a.configure({});
+    Wrench6 w;
+    w << 0, 0, inst.movers(0).mass_kg() * 9.81, 0, 0, 0;
+    return a.allocate(g, active.count, w);
+  };
+  const double half_pitch = 0.0381;
+  for (const double yaw : {0.0, 45.0}) {
+    const auto& r = hover(0, -half_pitch, yaw);
+    EXPECT_NE(r.status, AllocationStatus::kSaturated) << "between two coils, yaw " << yaw;
+    EXPECT_LT(r.current_a.cwiseAbs().maxCoeff(), 4.0) << "between two coils, yaw " << yaw;
+  }
+  EXPECT_LT(hover(-half_pitch, -half_pitch, 0).current_a.cwiseAbs().maxCoeff(), 4.0) << "over a coil, yaw 0";
+  EXPECT_EQ(hover(-half_pitch, -half_pitch, 45).status, AllocationStatus::kSaturated) << "over a coil, yaw 45";
+  EXPECT_EQ(hover(0, 0, 45).status, AllocationStatus::kSaturated) << "between four coils, yaw 45";
 }
 
 }  // namespace

@@ -63,6 +63,32 @@ TEST(ClosedLoop, SameSeedSameRunOtherSeedOtherNoise) {
   EXPECT_NE(a.back().measured, c.back().measured);
 }
 
+TEST(ClosedLoop, CountsAScrapeOfTheCoverSheetAndItsEnd) {
+  const auto inst = installation("prototype64-camera");
+  mf::harness::ClosedLoopOptions o;
+  o.run_self_test = false;
+  ClosedLoop loop(inst, models(inst), model(), o);
+  ASSERT_EQ(loop.start_up(), "");
+  loop.run_for(0.5);
+  loop.clear_contacts();
+  loop.run_for(0.2);
+  EXPECT_EQ(loop.contacts().touches, 0);
+  // At the 6 mm gap the 1 mm sheet under the magnets is 1.7 mm over the 1.8 mm cover sheet on its 1.5 mm bobbin
+  // gap, less where the prototype's measured coils stand higher than the map the controller holds the gap to.
+  EXPECT_GT(loop.contacts().min_clearance_m, 0.001);
+  EXPECT_LT(loop.contacts().min_clearance_m, 0.006 - 0.001 - 0.0015 - 0.0018 + 1e-4);
+  loop.plant().push((Eigen::Matrix<double, 6, 1>() << 0, 0, -0.4, 0, 0, 0).finished());
+  loop.run_for(1.0);
+  const auto& c = loop.contacts();
+  EXPECT_GE(c.touches, 1);
+  EXPECT_GT(c.total_s, 0.0);
+  EXPECT_GE(c.longest_s, 0.001);
+  EXPECT_LE(c.longest_s, c.total_s);
+  EXPECT_LT(c.min_clearance_m, 2e-5);
+  EXPECT_EQ(c.ongoing_s, 0.0) << "the z loop lifts it off again";
+  EXPECT_EQ(loop.controller().output().state, mf::control::ControllerState::kActive);
+}
+
 TEST(ClosedLoop, LevitatesWithTheLasers) {
   const auto inst = installation("prototype64-laser");
   mf::harness::ClosedLoopOptions o;
