@@ -61,8 +61,11 @@ void BM_BareLoopWakeUp(benchmark::State& state) {
   }
 }
 
-// Runs source -> relay -> sink, on one host or each in a namespace of its own; the sink's percentiles.
-void pipeline(benchmark::State& state, const std::string& relay_mode, bool across_hosts) {
+// Runs source -> relay -> sink, on one host or each in a namespace of its own; the sink's percentiles. `pin_cpu`
+// >= 0 runs all three on that one core (taskset), as an operator gives the loop a core of its own (CPUAffinity= in
+// the systemd units): on this VM a wake-up crossing to an idle core costs some 40 us (its halt exit), one on the
+// same core some 7 us, and each hop wakes two threads.
+void pipeline(benchmark::State& state, const std::string& relay_mode, bool across_hosts, int pin_cpu = -1) {
   using mf::testing::Process;
   std::unique_ptr<mf::testing::TestBed> bed;
   std::vector<std::string> env;
@@ -76,10 +79,12 @@ void pipeline(benchmark::State& state, const std::string& relay_mode, bool acros
     env = {"MAGFLOOR_DDS_PROFILE=magfloor_lan"};
   }
   auto on = [&](const std::string& host, std::vector<std::string> argv) {
+    if (pin_cpu >= 0) argv.insert(argv.begin(), {"/usr/bin/taskset", "-c", std::to_string(pin_cpu)});
     return bed ? bed->on(host, argv, env) : argv;
   };
   const std::string probe = mf::testing::test_bin_path("mf-latency-probe");
-  const std::string domain = std::to_string(200 + (across_hosts ? 1 : 0) + (relay_mode == "ping" ? 2 : 0));
+  const std::string domain =
+      std::to_string(200 + (across_hosts ? 1 : 0) + (relay_mode == "ping" ? 2 : 0) + (pin_cpu >= 0 ? 4 : 0));
   const std::string secs = std::to_string(seconds());
   for (auto _ : state) {
     mf::testing::clean_dds_shared_memory();
@@ -100,6 +105,8 @@ void pipeline(benchmark::State& state, const std::string& relay_mode, bool acros
 
 void BM_PingOneHost(benchmark::State& s) { pipeline(s, "ping", false); }
 void BM_PoseToTargetOneHost(benchmark::State& s) { pipeline(s, "controller", false); }
+void BM_PingOneHostOneCore(benchmark::State& s) { pipeline(s, "ping", false, 1); }
+void BM_PoseToTargetOneHostOneCore(benchmark::State& s) { pipeline(s, "controller", false, 1); }
 void BM_PingAcrossHosts(benchmark::State& s) { pipeline(s, "ping", true); }
 void BM_PoseToTargetAcrossHosts(benchmark::State& s) { pipeline(s, "controller", true); }
 
@@ -108,5 +115,7 @@ void BM_PoseToTargetAcrossHosts(benchmark::State& s) { pipeline(s, "controller",
 BENCHMARK(BM_BareLoopWakeUp)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PingOneHost)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PoseToTargetOneHost)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PingOneHostOneCore)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PoseToTargetOneHostOneCore)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PingAcrossHosts)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PoseToTargetAcrossHosts)->Iterations(1)->Unit(benchmark::kSecond);

@@ -135,7 +135,7 @@ int sink(uint32_t domain, double seconds, unsigned section) {
     }
   }
   std::sort(latency_us.begin(), latency_us.end());
-  auto at = [&](double q) { return latency_us.empty() ? -1.0 : latency_us[static_cast<size_t>(q * (latency_us.size() - 1))]; };
+  auto at = [&](double q) { return latency_us.empty() ? -1.0 : latency_us[static_cast<size_t>(q * static_cast<double>(latency_us.size() - 1))]; };
   std::printf("latency_us %.1f %.1f %.1f %zu\n", at(0.5), at(0.99), at(0.999), latency_us.size());
   return 0;
 }
