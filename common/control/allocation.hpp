@@ -27,8 +27,8 @@ enum class AllocationStatus : uint8_t {
 };
 
 struct AllocationResult {
-  CurrentVector current_a;   // per active coil, within the limit
-  Wrench6 achieved;          // Gamma * I
+  CurrentVector current_a = CurrentVector::Zero();  // per active coil, within the limit
+  Wrench6 achieved = Wrench6::Zero();               // Gamma * I
   int saturated = 0;
   int iterations = 0;
   AllocationStatus status = AllocationStatus::kExact;

@@ -14,10 +14,10 @@ struct DerivativeSettings {
 };
 
 struct DerivativeOutput {
-  Vector6 reference_rate;    // r-dot
-  Vector6 measurement_rate;  // x-dot, held between frames
-  Vector6 error_rate;        // e-dot after step-kick removal, before the filter
-  Vector6 filtered;          // e-dot_f, what k_d multiplies
+  Vector6 reference_rate = Vector6::Zero();    // r-dot
+  Vector6 measurement_rate = Vector6::Zero();  // x-dot, held between frames
+  Vector6 error_rate = Vector6::Zero();        // e-dot after step-kick removal, before the filter
+  Vector6 filtered = Vector6::Zero();          // e-dot_f, what k_d multiplies
   bool kick = false;         // a step was detected in some axis this cycle
 };
 

@@ -40,7 +40,7 @@ void StartupSequence::action_taken(StartupAction a, int64_t now) {
 
 StartupAction StartupSequence::next(const StartupObservation& o) {
   if (stage_start_ns_ < 0) stage_start_ns_ = o.now_ns;
-  const double in_stage_s = (o.now_ns - stage_start_ns_) * 1e-9;
+  const double in_stage_s = static_cast<double>(o.now_ns - stage_start_ns_) * 1e-9;
   if (o.shut_off && (stage_ == Stage::kLiftOff || stage_ == Stage::kSteady)) return fail("shut off while lifting off");
   switch (stage_) {
     case Stage::kAmplifiers:
@@ -76,7 +76,7 @@ StartupAction StartupSequence::next(const StartupObservation& o) {
         steady_since_ns_ = o.now_ns;
         return in_stage_s > t_.lift_off_s + 5 ? fail("the mover did not settle") : StartupAction::kWait;
       }
-      return (o.now_ns - steady_since_ns_) * 1e-9 >= t_.steady_s ? StartupAction::kEnableIntegrators : StartupAction::kWait;
+      return static_cast<double>(o.now_ns - steady_since_ns_) * 1e-9 >= t_.steady_s ? StartupAction::kEnableIntegrators : StartupAction::kWait;
     case Stage::kDone: return StartupAction::kDone;
     case Stage::kFailed: return StartupAction::kFailed;
   }

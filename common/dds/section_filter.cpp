@@ -10,7 +10,7 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 
-class SectionFilter : public fdds::IContentFilter {
+class SectionFilter final : public fdds::IContentFilter {
  public:
   explicit SectionFilter(uint16_t section) : section_(section) {}
   void set(uint16_t section) { section_ = section; }

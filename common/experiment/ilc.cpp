@@ -128,6 +128,10 @@ void ilc(Lab& lab) {
       for (size_t j = 0; j < reported.size(); ++j)
         if (reported[j] == k) published = is_circle ? circle_thesis[j] : ramp_thesis[j];
       lab.metric(fmt::format("mae_{}_mm_{}_iteration_{}", is_circle ? "xy" : "x", what, k), mae * 1e3, published);
+      // Fig. 7.10 and 7.14's measure: the whole x ramp, accelerations included.
+      if (!is_circle)
+        lab.metric(fmt::format("mae_x_mm_xramp_whole_iteration_{}", k),
+                   mean_abs(s, r.first, r.last, measured(0), reference(0), 7) * 1e3);
       if (k == 1 || k == iterations || std::find(reported.begin(), reported.end(), k) != reported.end()) {
         plotted.push_back(fmt::format("{}-iteration-{}", what, k));
         lab.result_run(plotted.back(), slice(s, r));
@@ -137,7 +141,9 @@ void ilc(Lab& lab) {
              fmt::format("ILC on the {} at {:.0f} mm/s", is_circle ? "circle" : "x ramp", (is_circle ? circle_speed : speed) * 1e3));
   }
   lab.note(fmt::format("{} iterations with the state estimator on (§7.3); eq. 7.3 with Table 7.1's gains{}; the x ramp "
-                       "goes there and back over the travel at 500 mm/s, the circle is three loops.",
+                       "goes there and back over the travel at 500 mm/s, the circle is three loops; each run starts "
+                       "from rest at the start (planner.ilc.dwell_s). mae_x_mm_xramp_iteration_* is over the "
+                       "constant-speed parts, as the thesis's figures; *_whole_* over the whole ramp (Fig. 7.10, 7.14).",
                        iterations, floor ? " and the 10 Hz FFT filter" : ""));
 }
 

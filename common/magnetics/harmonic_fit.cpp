@@ -265,7 +265,7 @@ std::vector<FitErrorRow> fit_errors(const HarmonicModel& model, const WrenchTabl
           ++n;
         }
     FitErrorRow row{name, {}};
-    for (int k = 0; k < 6; ++k) row.rms_pct[k] = 100.0 * std::sqrt(se[k] / std::max(n, 1L)) / peak[k];
+    for (int k = 0; k < 6; ++k) row.rms_pct[k] = 100.0 * std::sqrt(se[k] / static_cast<double>(std::max(n, 1L))) / peak[k];
     rows.push_back(row);
   };
   measure("center", 0, [&](double ax, double ay) { return ax <= u0 && ay <= u0; });

@@ -20,7 +20,7 @@ struct MoverPoseInGlobal {
 // Coil centres (top of winding) in global coordinates; the stator's coils are aligned with the global axes.
 struct CoilSet {
   int count = 0;
-  Eigen::Matrix<double, 3, kMaxActiveCoils> position_in_global;
+  Eigen::Matrix<double, 3, kMaxActiveCoils> position_in_global = Eigen::Matrix<double, 3, kMaxActiveCoils>::Zero();
 };
 
 // Gamma from the real-time harmonic model: what the controller uses.

@@ -31,6 +31,7 @@ inline PlannerConfig planner_config(const mf::config::Installation& inst) {
   c.ilc.derivative_lead_steps = static_cast<int>(p.ilc().derivative_lead_steps());
   c.ilc.cutoff_hz = p.ilc().cutoff_hz();
   c.ilc.filter = p.ilc().filter_enabled();
+  c.ilc.dwell_s = p.ilc().dwell_s();
   c.ilc.derivative_filter_s = inst.controller().derivative().filter_time_constant_s();
   return c;
 }

@@ -19,6 +19,7 @@ struct IlcSettings {
   double derivative_filter_s = 0.004;
   bool filter = true;
   double cutoff_hz = 10.0;
+  double dwell_s = 1.0;  // at rest at the start before each learning run (the schema's planner.ilc.dwell_s)
 };
 
 struct IlcSummary {

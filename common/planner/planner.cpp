@@ -243,6 +243,7 @@ Verdict Planner::play(Trajectory& t, std::vector<Vector6>& buffer, int learn_ite
   all.fill(true);
   begin_ramps_to(playing_.position[0], all);
   out_.mode = Mode::kApproach;
+  dwell_left_ = iterations_total_ > 0 ? dwell_steps() : 0;
   return {true, iterations_total_ > 0 ? fmt::format("learning over {} runs of {} steps", iterations_total_, playing_.size())
                                       : fmt::format("playing {} steps", playing_.size())};
 }
@@ -295,12 +296,15 @@ void Planner::after_learning_update() {
     all.fill(true);
     begin_ramps_to(playing_.position[0], all);
     out_.mode = Mode::kApproach;
+    dwell_left_ = dwell_steps();
     return;
   }
   learned_ = std::move(playing_);
   iteration_ = iterations_total_ = 0;
   idle_here();
 }
+
+int Planner::dwell_steps() const { return static_cast<int>(std::lround(config_.ilc.dwell_s / config_.step_s)); }
 
 void Planner::take_learning_run(Trajectory& trajectory, std::vector<Vector6>& measured) {
   std::swap(trajectory, playing_);
@@ -332,7 +336,9 @@ const PlannerOutput& Planner::update(const PlannerInputs& in) {
       break;
     case Mode::kApproach:
       step_ramps();
-      if (!ramping_) {
+      if (!ramping_ && dwell_left_ > 0) {
+        --dwell_left_;
+      } else if (!ramping_) {
         out_.mode = Mode::kPlaying;
         play_index_ = 0;
         start_run();

@@ -132,6 +132,7 @@ class Planner {
   void finish_playback();
   void idle_here();  // every ramp at rest on the current reference
   void after_learning_update();
+  int dwell_steps() const;
 
   PlannerConfig config_;
   PlannerOutput out_;
@@ -156,6 +157,7 @@ class Planner {
   std::optional<IlcSummary> summary_;
   bool handed_out_ = false;
   bool pose_valid_ = false;     // the last update's input
+  int dwell_left_ = 0;  // steps still to rest at the start before the next learning run
   int pose_missing_steps_ = 0;  // consecutive steps of a learning run without a measured pose
   std::optional<Abort> aborted_;
   const mf::stator::CoilMap* coil_heights_ = nullptr;

@@ -68,7 +68,7 @@ std::array<HeadReading, kLaserHeads> expected_readings(const LaserRig& rig, cons
   std::array<HeadReading, kLaserHeads> out{};
   for (int k = 0; k < kLaserHeads; ++k) {
     const LaserHead& h = rig.heads[k];
-    Eigen::Vector3d point_m, normal_m;
+    Eigen::Vector3d point_m = Eigen::Vector3d::Zero(), normal_m = Eigen::Vector3d::Zero();
     plate_plane(rig, h.plate, point_m, normal_m);
     // Steps 1-3 of §5.4.1: the plate's plane moved by the pose; step 4: where the beam meets it.
     const Eigen::Vector3d n = pose.mover_to_frame * normal_m;

@@ -51,7 +51,7 @@ LaserSolveStatus solve_in_frame(const LaserRig& rig, const double* h, const bool
   Eigen::Vector3d n_xy = svd.matrixU().col(2);
   if (n_xy.z() < 0) n_xy = -n_xy;
 
-  Eigen::Vector3d n_yz;
+  Eigen::Vector3d n_yz = Eigen::Vector3d::Zero();
   if (n_x == 2) {
     const Eigen::Vector3d p56 = point[side_x[1]] - point[side_x[0]];
     const Eigen::Vector3d c = p56.cross(n_xy);  // eq. 5.6

@@ -35,7 +35,7 @@ LaserSolveStatus PoseFusion::laser(uint32_t frame, int64_t measured_ns, const do
 }
 
 std::optional<FusedPose> PoseFusion::update(int64_t now) {
-  const double dt = last_now_ > 0 ? (now - last_now_) * 1e-9 : 0.0;
+  const double dt = last_now_ > 0 ? static_cast<double>(now - last_now_) * 1e-9 : 0.0;
   last_now_ = now;
   const bool laser_ok = s_.has_laser && !laser_.stale(now, s_.laser_period_s, s_.stale_frames);
   const bool camera_ok = s_.has_camera && !camera_.stale(now, s_.camera_period_s, s_.stale_frames);

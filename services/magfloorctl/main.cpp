@@ -431,8 +431,8 @@ int main(int argc, char** argv) {
     if (*simfault) return send_to_amplifiers(o, domain, section, mf::msg::CMD_SIM_FAULT, mf::planner::join_words(o.words));
     const auto zero = mf::planner::Vector6::Zero();
     if (*enable) {
-      const int drives = send_command(o, domain, "controller", -1, 1, mf::msg::CMD_DRIVER_ENABLE, zero, {}, "");
-      return drives ? drives : send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_ENABLE, zero, {}, "");
+      const int drives_status = send_command(o, domain, "controller", -1, 1, mf::msg::CMD_DRIVER_ENABLE, zero, {}, "");
+      return drives_status ? drives_status : send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_ENABLE, zero, {}, "");
     }
     if (*disable) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_DISABLE, zero, {}, "");
     if (*ki) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_KI_TOGGLE, zero, {}, ki_action);

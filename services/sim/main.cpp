@@ -131,7 +131,7 @@ class SimService {
         fault_mutex_.unlock();
       }
       while (tick % kTicksPerTruth == 0 && feedback_.take(fb)) plant_->set_section_currents(fb.section_id(), fb.measured_current_a().data(), fb.coil_count());
-      const double target = (mf::dds::monotonic_ns() - start) * 1e-9 - slipped_s;
+      const double target = static_cast<double>(mf::dds::monotonic_ns() - start) * 1e-9 - slipped_s;
       int steps = 0;
       while (plant_->truth().time_s + 0.5 * dt < target) {
         if (++steps > max_steps_per_tick) {

@@ -243,6 +243,7 @@ namespace {
 TEST(PlannerLearning, AbandonsARunWhenThePoseStopsArriving) {
   Planner p;
   PlannerConfig c;
+  c.ilc.dwell_s = 0.02;
   p.configure(c);
   Vector6 start;
   start << 0, 0, 0.006, 0, 0, 0;
@@ -254,7 +255,7 @@ TEST(PlannerLearning, AbandonsARunWhenThePoseStopsArriving) {
   in.measured = start;
   p.update(in);
   ASSERT_TRUE(p.play(t, 3).accepted);
-  for (int i = 0; i < 50; ++i) p.update(in);  // approach (already there) and the start of the run
+  for (int i = 0; i < 50; ++i) p.update(in);  // approach (already there), 20 steps' rest, the start of the run
   ASSERT_EQ(p.mode(), Mode::kPlaying);
   for (int i = 0; i < 30; ++i) p.update({});  // the camera lost the mover
   EXPECT_NE(p.mode(), Mode::kPlaying);
@@ -296,10 +297,54 @@ TEST(PlannerLearning, ComparesZWithTheHeightCorrectedMeasurement) {
   Trajectory t;
   t.position.assign(100, start);
   ASSERT_TRUE(p.play(t, 1).accepted);
-  for (int i = 0; i < 1000 && p.mode() != Mode::kIdle; ++i) p.update(in);
+  for (int i = 0; i < 3000 && p.mode() != Mode::kIdle; ++i) p.update(in);
   const auto s = p.take_iteration_summary();
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->mean_abs_error[kZ], 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace mf::planner
+
+namespace mf::planner {
+namespace {
+
+// Each learning run starts from rest at the trajectory's start (planner.ilc.dwell_s), as the thesis's did (§7.4):
+// a run that ended with the mover still settling does not hand that error to the next.
+TEST(PlannerLearning, RestsAtTheStartBeforeEachLearningRun) {
+  Planner p;
+  PlannerConfig c;
+  c.ilc.dwell_s = 0.1;
+  p.configure(c);
+  Vector6 start;
+  start << 0, 0, 0.006, 0, 0, 0;
+  p.reset(start);
+  Trajectory t;
+  t.position.assign(50, start);
+  for (size_t i = 0; i < t.size(); ++i) t.position[i][kX] = 1e-5 * static_cast<double>(i);
+  t.position.back() = start;  // there and back
+  PlannerInputs in;
+  in.pose_valid = true;
+  in.measured = start;
+  p.update(in);
+  ASSERT_TRUE(p.play(t, 2).accepted);
+  for (int run = 1; run <= 2; ++run) {
+    int resting = 0;
+    while (p.mode() == Mode::kApproach && resting < 1000) {
+      const auto& out = p.update(in);
+      if (p.mode() == Mode::kApproach) {
+        EXPECT_EQ(out.position, start);
+        EXPECT_EQ(out.velocity, Vector6::Zero());
+        ++resting;
+      }
+    }
+    EXPECT_GE(resting, 99) << "run " << run;
+    EXPECT_LE(resting, 101) << "run " << run;
+    ASSERT_EQ(p.mode(), Mode::kPlaying) << "run " << run;
+    EXPECT_EQ(p.iteration(), run);
+    for (int i = 0; i < 60 && p.mode() == Mode::kPlaying; ++i) p.update(in);
+  }
+  EXPECT_EQ(p.mode(), Mode::kIdle);
 }
 
 }  // namespace

@@ -106,7 +106,9 @@ TEST(PoseFusion, LaserPreferredAndAFallbackToTheCameraDoesNotJump) {
   for (int i = 0; i < 20; ++i) {
     t += 1'000'000;
     f.camera(i, t, true, cam);
-    if (i % 2 == 0) ASSERT_EQ(f.laser(++frame, t, h, v), LaserSolveStatus::kSolved);
+    if (i % 2 == 0) {
+      ASSERT_EQ(f.laser(++frame, t, h, v), LaserSolveStatus::kSolved);
+    }
     f.update(t);
   }
   EXPECT_EQ(f.last().source, PoseSource::kLaser);
