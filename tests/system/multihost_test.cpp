@@ -176,7 +176,7 @@ class MultiHost : public ::testing::Test {
     // Holding: the measured pose stays put over a few seconds.
     for (int i = 0; i < 4; ++i) {
       std::this_thread::sleep_for(700ms);
-      ASSERT_TRUE(wait_levitating(0, 0, 0.1, 5s, &last)) << last.dump();
+      ASSERT_TRUE(wait_levitating(0, 0, 0.1, 5s, &last)) << last.dump() << "\n" << logs();
     }
     const auto goal = ctl({"goal", "x=10mm"});
     ASSERT_EQ(goal.exit_code, 0) << goal.output;
@@ -224,10 +224,17 @@ TEST_F(MultiHost, ACutSectionLinkFailsItSafeAndShutsTheMoverOffNamingIt) {
 
   // Plugged back in and reset, it levitates again.
   bed_->restore("rack1");
-  std::this_thread::sleep_for(3s);  // the amplifier's targets and the controller's reports flow again
-  const auto reset = ctl({"reset"});
-  ASSERT_EQ(reset.exit_code, 0) << reset.output;
-  const auto enable = ctl({"enable"});
+  // The link was down for longer than a participant's lease: the hosts find each other again at the next
+  // discovery announcement, a few seconds on. Until then the controller's enable is refused ("1 of 2 amplifiers
+  // answered"), and the operator tries again.
+  const auto give_up = std::chrono::steady_clock::now() + 30s;
+  CtlResult enable{-1, ""};
+  do {
+    std::this_thread::sleep_for(1s);
+    const auto reset = ctl({"reset"});
+    ASSERT_EQ(reset.exit_code, 0) << reset.output;
+    enable = ctl({"enable"});
+  } while (enable.exit_code != 0 && std::chrono::steady_clock::now() < give_up);
   ASSERT_EQ(enable.exit_code, 0) << enable.output;
   ASSERT_TRUE(wait_levitating(0, 0, 0.2, 60s, &last)) << last.dump() << "\n" << logs();
 }
