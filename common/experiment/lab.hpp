@@ -12,7 +12,7 @@ namespace mf::experiment {
 inline constexpr double kDeg = 3.14159265358979323846 / 180;
 
 // In contact with the cover sheet this long without a break, the mover has landed: a run fails. A shorter touch is
-// a scrape the z loop lifts it off again (the longest these experiments saw was 19 ms, against the z loop's
+// a scrape the z loop lifts it off again (the longest these experiments saw was 29 ms, against the z loop's
 // 150 ms natural period, sqrt(kp_z / m) from Table 4.1); it is counted and reported, not failed, because the
 // thesis's own criterion for a run is a shut-off or a tripped supply (§7.2), which a scrape does not cause.
 inline constexpr double kLandedAfterS = 0.05;
