@@ -15,9 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/levitating_controller.hpp"
 #include "coilsPubSubTypes.h"
-#include "common/config/loader.hpp"
-#include "common/control/from_config.hpp"
 #include "common/dds/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
@@ -71,23 +70,7 @@ int relay(uint32_t domain, bool with_controller) {
   auto p = participant(domain, "latency/relay");
   mf::dds::Reader<mf::msg::MoverPosePubSubType> poses(*p, mf::dds::kPoseTopic);
   mf::dds::Writer<mf::msg::CoilTargetsPubSubType> targets(*p, mf::dds::kCoilTargetsTopic);
-  // The controller core on the MagFloor, levitating on its reference (bench/controller_bench.cpp's set-up).
-  const auto inst = mf::config::load_installation_file(std::string(MAGFLOOR_SOURCE_ROOT) +
-                                                       "/deploy/config/magfloor-camera.textproto");
-  const auto model = mf::magnetics::HarmonicModel::load(mf::magnetics::default_harmonic_model_path());
-  const auto map = mf::stator::CoilMap::from_config(inst.stator());
-  mf::control::Controller controller;
-  controller.configure(mf::control::controller_settings(inst), &model, &map);
-  mf::control::ControllerInputs in;
-  in.pose_valid = in.reference_valid = true;
-  in.reference << 0.21, -0.13, 0.006, 0.001, -0.001, 0.3;
-  in.pose = in.reference;
-  in.pose[2] += map.height_at(0.21, -0.13);
-  std::vector<int> sections;
-  for (const auto& sec : inst.stator().sections()) sections.push_back(static_cast<int>(sec.id()));
-  controller.update(in);
-  controller.enable_drives();
-  controller.enable_control();
+  mf::bench::LevitatingController controller(false);  // the controller benchmark's set-up
   go_realtime();
   std::printf("ready\n");
   std::fflush(stdout);
@@ -100,9 +83,7 @@ int relay(uint32_t domain, bool with_controller) {
     if (!poses.wait_for_data(std::chrono::milliseconds(100))) continue;
     while (poses.take(pose)) {
       if (with_controller) {
-        ++in.frame;
-        for (int id : sections) controller.set_section_report(id, mf::control::SectionReport::kActive);
-        const auto& o = controller.update(in);
+        const auto& o = controller.cycle();
         for (int i = 0; i < 96; ++i) out.current_a()[i] = static_cast<float>(o.allocation.current_a[i % o.allocation.current_a.size()]);
       }
       out.cycle(pose.frame_number());
