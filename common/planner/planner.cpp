@@ -239,11 +239,7 @@ Verdict Planner::play(Trajectory& t, std::vector<Vector6>& buffer, int learn_ite
   iteration_ = iterations_total_ > 0 ? 1 : 0;
   learned_.reset();
   summary_.reset();
-  std::array<bool, 6> all;
-  all.fill(true);
-  begin_ramps_to(playing_.position[0], all);
-  out_.mode = Mode::kApproach;
-  dwell_left_ = iterations_total_ > 0 ? dwell_steps() : 0;
+  approach_run_start();
   return {true, iterations_total_ > 0 ? fmt::format("learning over {} runs of {} steps", iterations_total_, playing_.size())
                                       : fmt::format("playing {} steps", playing_.size())};
 }
@@ -292,11 +288,7 @@ void Planner::finish_playback() {
 void Planner::after_learning_update() {
   if (iteration_ < iterations_total_) {
     ++iteration_;
-    std::array<bool, 6> all;
-    all.fill(true);
-    begin_ramps_to(playing_.position[0], all);
-    out_.mode = Mode::kApproach;
-    dwell_left_ = dwell_steps();
+    approach_run_start();
     return;
   }
   learned_ = std::move(playing_);
@@ -304,7 +296,14 @@ void Planner::after_learning_update() {
   idle_here();
 }
 
-int Planner::dwell_steps() const { return static_cast<int>(std::lround(config_.ilc.dwell_s / config_.step_s)); }
+void Planner::approach_run_start() {
+  std::array<bool, 6> all;
+  all.fill(true);
+  begin_ramps_to(playing_.position[0], all);
+  out_.mode = Mode::kApproach;
+  // A learning run starts from rest there (planner.ilc.dwell_s); a plain playback at once.
+  dwell_left_ = iterations_total_ > 0 ? static_cast<int>(std::lround(config_.ilc.dwell_s / config_.step_s)) : 0;
+}
 
 void Planner::take_learning_run(Trajectory& trajectory, std::vector<Vector6>& measured) {
   std::swap(trajectory, playing_);

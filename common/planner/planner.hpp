@@ -132,7 +132,7 @@ class Planner {
   void finish_playback();
   void idle_here();  // every ramp at rest on the current reference
   void after_learning_update();
-  int dwell_steps() const;
+  void approach_run_start();  // ramps to the trajectory's start, then the run (after a dwell when learning)
 
   PlannerConfig config_;
   PlannerOutput out_;
