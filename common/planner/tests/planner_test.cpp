@@ -240,20 +240,28 @@ TEST(PlannerLearningOffTheRealTimeThread, HoldsUntilTheUpdateComesBack) {
 namespace mf::planner {
 namespace {
 
-TEST(PlannerLearning, AbandonsARunWhenThePoseStopsArriving) {
+// A planner with this ILC dwell at rest at `start`, and the inputs that measure it there.
+struct RestingPlanner {
   Planner p;
-  PlannerConfig c;
-  c.ilc.dwell_s = 0.02;
-  p.configure(c);
-  Vector6 start;
-  start << 0, 0, 0.006, 0, 0, 0;
-  p.reset(start);
-  Trajectory t;
-  t.position.assign(200, start);
+  Vector6 start = (Vector6() << 0, 0, 0.006, 0, 0, 0).finished();
   PlannerInputs in;
-  in.pose_valid = true;
-  in.measured = start;
-  p.update(in);
+  explicit RestingPlanner(double dwell_s) {
+    PlannerConfig c;
+    c.ilc.dwell_s = dwell_s;
+    p.configure(c);
+    p.reset(start);
+    in.pose_valid = true;
+    in.measured = start;
+    p.update(in);
+  }
+};
+
+TEST(PlannerLearning, AbandonsARunWhenThePoseStopsArriving) {
+  RestingPlanner r(0.02);
+  auto& p = r.p;
+  auto& in = r.in;
+  Trajectory t;
+  t.position.assign(200, r.start);
   ASSERT_TRUE(p.play(t, 3).accepted);
   for (int i = 0; i < 50; ++i) p.update(in);  // approach (already there), 20 steps' rest, the start of the run
   ASSERT_EQ(p.mode(), Mode::kPlaying);
@@ -312,21 +320,14 @@ namespace {
 // Each learning run starts from rest at the trajectory's start (planner.ilc.dwell_s), as the thesis's did (§7.4):
 // a run that ended with the mover still settling does not hand that error to the next.
 TEST(PlannerLearning, RestsAtTheStartBeforeEachLearningRun) {
-  Planner p;
-  PlannerConfig c;
-  c.ilc.dwell_s = 0.1;
-  p.configure(c);
-  Vector6 start;
-  start << 0, 0, 0.006, 0, 0, 0;
-  p.reset(start);
+  RestingPlanner r(0.1);
+  auto& p = r.p;
+  const Vector6& start = r.start;
   Trajectory t;
   t.position.assign(50, start);
   for (size_t i = 0; i < t.size(); ++i) t.position[i][kX] = 1e-5 * static_cast<double>(i);
   t.position.back() = start;  // there and back
-  PlannerInputs in;
-  in.pose_valid = true;
-  in.measured = start;
-  p.update(in);
+  const PlannerInputs& in = r.in;
   ASSERT_TRUE(p.play(t, 2).accepted);
   for (int run = 1; run <= 2; ++run) {
     int resting = 0;
