@@ -68,6 +68,21 @@ double now_of_day() {
   return local.tm_hour * 3600.0 + local.tm_min * 60.0 + local.tm_sec + static_cast<double>(ns % 1'000'000'000) * 1e-9;
 }
 
+// After the targets' source was killed at `killed` (now_of_day), the amplifier logs its section's fail-safe within
+// the installation's deadline, with the log's 1 ms resolution and the machine's stalls on top (failsafe_margin.hpp);
+// how long after, in `after_s_out`.
+void expect_failsafe_within_deadline(Process& amplifier, int section, double killed, double deadline_s,
+                                     const char* cause, double* after_s_out = nullptr) {
+  const std::string text = "section " + std::to_string(section) + " fail-safe";
+  ASSERT_TRUE(amplifier.wait_for_output(text, 5s)) << amplifier.output();
+  const double after_s = logged_at(amplifier.output(), text) - killed;
+  ::testing::Test::RecordProperty("section" + std::to_string(section) + "_failsafe_after_ms", std::to_string(after_s * 1e3));
+  std::printf("section %d: fail-safe %.0f ms after %s (deadline %.0f ms)\n", section, after_s * 1e3, cause,
+              deadline_s * 1e3);
+  EXPECT_LT(after_s, deadline_s + kFailsafeStallMarginS) << "section " << section;
+  if (after_s_out) *after_s_out = after_s;
+}
+
 class MultiHost : public ::testing::Test {
  protected:
   void start(Discovery discovery) {
@@ -247,14 +262,9 @@ TEST_F(MultiHost, KillingTheControllerLeavesEverySectionAtZeroAmps) {
   process("controller/0").signal(SIGKILL);
   const double deadline_s = installation_.amplifier().target_deadline_s();
   for (const auto& s : installation_.stator().sections()) {
-    const std::string id = std::to_string(s.id());
-    const std::string text = "section " + id + " fail-safe";
-    ASSERT_TRUE(process("amplifier/" + id).wait_for_output(text, 5s)) << process("amplifier/" + id).output();
-    // The amplifier's own deadline, on its own host, with the log's 1 ms resolution and two cores' stalls on top.
-    const double after_s = logged_at(process("amplifier/" + id).output(), text) - killed;
-    std::printf("section %s: fail-safe %.0f ms after the controller was killed (deadline %.0f ms)\n", id.c_str(),
-                after_s * 1e3, deadline_s * 1e3);
-    EXPECT_LT(after_s, deadline_s + kFailsafeStallMarginS) << "section " << id;
+    const int id = static_cast<int>(s.id());
+    ASSERT_NO_FATAL_FAILURE(expect_failsafe_within_deadline(process("amplifier/" + std::to_string(id)), id, killed,
+                                                            deadline_s, "the controller was killed"));
   }
   // What the sections report: every one fail-safe at 0 A.
   const auto until = std::chrono::steady_clock::now() + 10s;
@@ -332,15 +342,9 @@ TEST_F(MagFloorRacks, ADeadWriterFailsEverySectionSafeWithinTheDeadline) {
   writer_->signal(SIGKILL);
   const double deadline_s = installation_.amplifier().target_deadline_s();
   for (int s = 0; s < 8; ++s) {
-    const std::string text = "section " + std::to_string(s) + " fail-safe";
-    ASSERT_TRUE(amplifiers_[s]->wait_for_output(text, 5s)) << amplifiers_[s]->output();
-    const double after_s = logged_at(amplifiers_[s]->output(), text) - killed;
-    RecordProperty("section" + std::to_string(s) + "_failsafe_after_ms", std::to_string(after_s * 1e3));
-    std::printf("section %d: fail-safe %.0f ms after the writer died (deadline %.0f ms)\n", s, after_s * 1e3,
-                deadline_s * 1e3);
-    // The deadline, with the log's 1 ms resolution and eight processes' stalls on two cores on top.
-    EXPECT_LT(after_s, deadline_s + kFailsafeStallMarginS) << "section " << s;
-    EXPECT_GT(after_s, deadline_s - 0.002) << "section " << s;
+    double after_s = 0;
+    ASSERT_NO_FATAL_FAILURE(expect_failsafe_within_deadline(*amplifiers_[s], s, killed, deadline_s, "the writer died", &after_s));
+    EXPECT_GT(after_s, deadline_s - 0.002) << "section " << s << ": not before the deadline, the writer wrote until killed";
   }
 }
 
