@@ -129,8 +129,7 @@ SpinSite start_site(const Lab& lab) {
   return {mover.start_x_m(), mover.start_y_m()};
 }
 
-SpinSite above_a_coil(const Lab& lab) {
-  const auto map = mf::stator::CoilMap::from_config(lab.installation().stator());
+SpinSite above_a_coil(const Lab& lab, const mf::stator::CoilMap& map) {
   const auto& mover = lab.installation().movers(0);
   const Eigen::Vector2d start(mover.start_x_m(), mover.start_y_m());
   auto rank = [&](const Eigen::Vector3d& c) {
@@ -143,8 +142,8 @@ SpinSite above_a_coil(const Lab& lab) {
 }
 
 SpinSite between_two_coils(const Lab& lab) {
-  const SpinSite c = above_a_coil(lab);
   const auto map = mf::stator::CoilMap::from_config(lab.installation().stator());
+  const SpinSite c = above_a_coil(lab, map);
   double next_x = std::numeric_limits<double>::infinity();
   for (const auto& coil : map.coils()) {
     const auto& p = coil.center_in_global_m;

@@ -1,6 +1,5 @@
 #include "common/introspection/domain_observer.hpp"
 
-
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include "common/config/loader.hpp"
@@ -20,9 +19,9 @@ DomainObserver::DomainObserver(const ObserverOptions& options) : options_(option
   graph_->set_self(id_text(participant_->get()->guid().guidPrefix));
   for (const auto& t : table_.topic()) {
     fdds::DataReaderQos qos;
-    if (participant_->subscriber()->get_datareader_qos_from_profile(t.reader_profile(), qos) == ReturnCode_t::RETCODE_OK &&
-        period_s(qos.deadline().period) > 0)
-      deadline_s_[t.name()] = period_s(qos.deadline().period);
+    if (participant_->subscriber()->get_datareader_qos_from_profile(t.reader_profile(), qos) != ReturnCode_t::RETCODE_OK)
+      continue;
+    if (const double deadline_s = period_s(qos.deadline().period); deadline_s > 0) deadline_s_[t.name()] = deadline_s;
   }
 }
 

@@ -1,6 +1,5 @@
 #include "common/introspection/topic_tap.hpp"
 
-
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>

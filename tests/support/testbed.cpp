@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <sstream>
 
 #include "tests/support/process.hpp"
@@ -40,7 +41,8 @@ void sweep_stale() {
     const std::string ns = line.substr(0, line.find(' '));
     if (ns.rfind(kNamePrefix, 0) != 0) continue;
     const auto dash = ns.find('-');
-    const int pid = std::atoi(ns.substr(4, dash - 4).c_str());
+    const size_t digits = std::strlen(kNamePrefix);
+    const int pid = std::atoi(ns.substr(digits, dash - digits).c_str());
     if (pid > 0 && pid != getpid() && ::kill(pid, 0) != 0) delete_netns(ns);
   }
 }

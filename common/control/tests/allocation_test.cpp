@@ -133,11 +133,11 @@ TEST(Allocation, AtFortyFiveDegreesOfYawOnlyBetweenTwoCoilsLifts) {
   CoilSelector selector;
   selector.configure(&map, inst.controller().allocation().activation_square_m(), mf::magnetics::kMaxActiveCoils);
   auto hover = [&](double x, double y, double yaw_deg) {
-    ActiveCoils active;
-    selector.select(x, y, yaw_deg * 3.14159265358979 / 180, active);
     mf::magnetics::MoverPoseInGlobal pose;
     pose.position_m = {x, y, 0.006};
     pose.gamma_rad = yaw_deg * 3.14159265358979 / 180;
+    ActiveCoils active;
+    selector.select(x, y, pose.gamma_rad, active);
     WrenchMatrix g;
     mf::magnetics::harmonic_wrench_matrix(testing::harmonic_model(), pose, active.coils, g);
     WrenchAllocator a;
