@@ -204,16 +204,6 @@ void completed(Lab& lab, const Motion& m, const std::string& suffix = "") {
 
 std::string speed_suffix(double speed) { return fmt::format("_{:.0f}mm_s", speed * 1e3); }
 
-// The speed tried before `v` in `speeds` (0 for the first).
-double best_before(const std::vector<double>& speeds, double v) {
-  double before = 0;
-  for (const double s : speeds) {
-    if (s == v) break;
-    before = s;
-  }
-  return before;
-}
-
 }  // namespace
 
 void square(Lab& lab) {
@@ -356,6 +346,7 @@ void max_speed(Lab& lab) {
   for (const bool est : {false, true}) {
     const std::string suffix = est ? "_with_estimator" : "_without_estimator";
     double best = 0, best_untouched = 0;
+    bool touched = false;  // at this speed or a lower one
     for (const double v : speeds) {
       lab.progress(fmt::format("max-speed: x ramps at {:.0f} mm/s{}", v * 1e3, est ? " with the estimator" : ""));
       const Motion m = x_ramps(lab, v, est, 2);
@@ -364,8 +355,9 @@ void max_speed(Lab& lab) {
         break;
       }
       best = v;
-      if (m.contacts.touches == 0 && best_untouched == best_before(speeds, v)) best_untouched = v;
-      else note_touches(lab, fmt::format("x ramps at {:.0f} mm/s{}", v * 1e3, est ? " with the estimator" : ""), m);
+      touched = touched || m.contacts.touches > 0;
+      if (!touched) best_untouched = v;
+      note_touches(lab, fmt::format("x ramps at {:.0f} mm/s{}", v * 1e3, est ? " with the estimator" : ""), m);
       if (v == 1.0 && est) {
         lab.keep_run("xramp-1000mm_s-estimator");
         lab.plot("max_speed_xramp_axes", "axes", {"xramp-1000mm_s-estimator"}, "x ramps at 1000 mm/s with the estimator");
@@ -374,6 +366,7 @@ void max_speed(Lab& lab) {
     lab.metric("max_speed_mm_s" + suffix, best * 1e3, est ? 1000 : 500);
     lab.metric("max_speed_mm_s_untouched" + suffix, best_untouched * 1e3);
     double best_spin = 0, best_spin_untouched = 0;
+    bool spin_touched = false;
     for (const double w : spins) {
       lab.progress(fmt::format("max-speed: yaw at {:.0f} deg/s{}", w, est ? " with the estimator" : ""));
       const Motion m = yaw_ramps(lab, between_two_coils(lab), 0, 720 * kDeg, w * kDeg, 500 * kDeg, est, 2);
@@ -382,8 +375,9 @@ void max_speed(Lab& lab) {
         break;
       }
       best_spin = w;
-      if (m.contacts.touches == 0 && best_spin_untouched == best_before(spins, w)) best_spin_untouched = w;
-      else note_touches(lab, fmt::format("yaw at {:.0f} deg/s{}", w, est ? " with the estimator" : ""), m);
+      spin_touched = spin_touched || m.contacts.touches > 0;
+      if (!spin_touched) best_spin_untouched = w;
+      note_touches(lab, fmt::format("yaw at {:.0f} deg/s{}", w, est ? " with the estimator" : ""), m);
     }
     lab.metric("max_yaw_speed_deg_s" + suffix, best_spin, est ? 360 : 75);
     lab.metric("max_yaw_speed_deg_s_untouched" + suffix, best_spin_untouched);
