@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "common/realtime/periodic_timer.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/testbed.hpp"
 
@@ -40,7 +40,7 @@ void report(benchmark::State& state, double p50, double p99, double p999, double
 
 void BM_BareLoopWakeUp(benchmark::State& state) {
   for (auto _ : state) {
-    mf::realtime::use_realtime_scheduling(80);
+    mf::realtime::ThreadPolicy::instance().enter("bare-loop", mf::realtime::ThreadClass::kLoop);
     std::vector<double> late_us;
     const auto n = static_cast<size_t>(seconds() * 1000);
     late_us.reserve(n);
@@ -56,8 +56,7 @@ void BM_BareLoopWakeUp(benchmark::State& state) {
     }
     std::sort(late_us.begin(), late_us.end());
     report(state, late_us[n / 2], late_us[n * 99 / 100], late_us[n * 999 / 1000], static_cast<double>(n));
-    sched_param p{};
-    pthread_setschedparam(pthread_self(), SCHED_OTHER, &p);
+    mf::realtime::ThreadPolicy::instance().enter("bench", mf::realtime::ThreadClass::kHelper);
   }
 }
 

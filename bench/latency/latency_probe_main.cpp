@@ -21,7 +21,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/realtime/periodic_timer.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "posePubSubTypes.h"
 
 namespace {
@@ -37,17 +37,20 @@ std::unique_ptr<mf::dds::Participant> participant(uint32_t domain, const char* n
   return std::make_unique<mf::dds::Participant>(o);
 }
 
-// As a service does once its entities are made (common/realtime/scheduling.hpp).
-void go_realtime() {
-  mf::realtime::use_realtime_scheduling(80);
-  mf::realtime::raise_threads_except({}, 60);
+// As a service does once its entities are made (common/service/runtime.cpp): the stream port's receive thread
+// feeds the loop, DDS's other threads are helpers, and the calling thread is the loop.
+void go_realtime(const mf::dds::Participant& p) {
+  auto& policy = mf::realtime::ThreadPolicy::instance();
+  for (const pid_t tid : p.stream_threads()) policy.place(tid, "dds-stream", mf::realtime::ThreadClass::kFeed);
+  policy.settle_unplaced();
+  policy.enter("probe-loop", mf::realtime::ThreadClass::kLoop);
 }
 
 int source(uint32_t domain, double seconds) {
   auto p = participant(domain, "latency/source");
   mf::dds::Writer<mf::msg::MoverPosePubSubType> writer(*p, mf::dds::kPoseTopic);
   writer.wait_for_readers(1, std::chrono::seconds(10));
-  go_realtime();
+  go_realtime(*p);
   std::printf("ready\n");
   std::fflush(stdout);
   mf::msg::MoverPose pose{};
@@ -71,7 +74,7 @@ int relay(uint32_t domain, bool with_controller) {
   mf::dds::Reader<mf::msg::MoverPosePubSubType> poses(*p, mf::dds::kPoseTopic);
   mf::dds::Writer<mf::msg::CoilTargetsPubSubType> targets(*p, mf::dds::kCoilTargetsTopic);
   mf::bench::LevitatingController controller(false);  // the controller benchmark's set-up
-  go_realtime();
+  go_realtime(*p);
   std::printf("ready\n");
   std::fflush(stdout);
   mf::msg::MoverPose pose{};
@@ -99,7 +102,7 @@ int sink(uint32_t domain, double seconds, unsigned section) {
   auto p = participant(domain, "latency/sink");
   const auto filter = mf::dds::section_filter(mf::dds::kCoilTargetsTopic, section);
   mf::dds::Reader<mf::msg::CoilTargetsPubSubType> targets(*p, mf::dds::kCoilTargetsTopic, nullptr, &filter);
-  go_realtime();
+  go_realtime(*p);
   std::printf("ready\n");
   std::fflush(stdout);
   std::vector<double> latency_us;

@@ -52,10 +52,14 @@ void ReaderHealthListener::on_subscription_matched(fdds::DataReader*, const fdds
 
 void ReaderHealthListener::on_requested_deadline_missed(fdds::DataReader*,
                                                         const fdds::RequestedDeadlineMissedStatus& status) {
-  health_.deadline_missed.store(static_cast<uint64_t>(status.total_count));
+  deadline_missed(static_cast<uint64_t>(status.total_count));
+}
+
+void ReaderHealthListener::deadline_missed(uint64_t total) {
+  health_.deadline_missed.store(total);
   if (!deadline_events_.load() || !deadline_reports_.allow(wall_ns())) return;
-  post(events_, EventSeverity::kWarning, EventKind::kDeadlineMissed, topic_, static_cast<uint64_t>(status.total_count),
-       fmt::format("no sample on {} within its deadline ({} misses)", topic_, status.total_count));
+  post(events_, EventSeverity::kWarning, EventKind::kDeadlineMissed, topic_, total,
+       fmt::format("no sample on {} within its deadline ({} misses)", topic_, total));
 }
 
 void ReaderHealthListener::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) {

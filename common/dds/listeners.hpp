@@ -2,6 +2,8 @@
 // Listeners that turn DDS status callbacks into counters and events. No control work runs here: a listener
 // only counts and posts; the service's own threads read the samples.
 #include <atomic>
+#include <functional>
+#include <mutex>
 #include <string>
 
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -87,8 +89,19 @@ class ReaderHealthListener : public eprosima::fastdds::dds::DataReaderListener {
                           const eprosima::fastdds::dds::SampleRejectedStatus& status) override;
   void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
                                      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
+  // The reader counted its stream deadline's misses (Reader::check_deadline): `total` so far.
+  void deadline_missed(uint64_t total);
+  // One caller at a time: the receive thread, or the owner handing on what came before (Reader::on_data).
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    std::lock_guard lock(on_data_mutex_);
+    if (on_data_) on_data_();
+  }
+  // Set before data_available is enabled on the reader (Reader::on_data), never after.
+  void set_on_data(std::function<void()> on_data) { on_data_ = std::move(on_data); }
 
  private:
+  std::function<void()> on_data_;
+  std::mutex on_data_mutex_;
   std::string topic_;
   EventSink* events_;
   EntityHealth health_;

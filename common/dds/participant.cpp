@@ -1,14 +1,25 @@
 #include "common/dds/participant.hpp"
 
+#include <dirent.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <mutex>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/TransportInterface.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include "common/dds/section_filter.hpp"
+#include "common/launch/shm_ports.hpp"
 #include "common/dds/type_objects.hpp"
 
 #ifndef MAGFLOOR_SOURCE_ROOT
@@ -56,6 +67,68 @@ void make_discovery_client(fdds::DomainParticipantQos& qos, const std::string& s
   discovery.m_DiscoveryServers.push_back(remote);
 }
 
+// On one host every unicast locator of a participant is a shared-memory port of its own, numbered by its process
+// (common/launch/shm_ports.hpp): not used again by the next process. Fast DDS 2.9 keeps every port it once wrote
+// to open, and once its watchdog has marked a dead peer's port "not ok" it drops everything sent to that number,
+// so a client that took a killed one's port number would hear nothing (upstream reopens such ports from 2.10 on).
+using mf::launch::kMetatrafficPort;
+using mf::launch::kStreamPort;
+using mf::launch::kUserPort;
+constexpr int kStreamPortAttempts = 4;
+
+eprosima::fastrtps::rtps::Locator_t shared_memory_locator(uint32_t port) {
+  // The transport makes its own locator: it carries this host's id, which Fast DDS derives from the interfaces.
+  eprosima::fastdds::rtps::SharedMemTransportDescriptor descriptor;
+  std::unique_ptr<eprosima::fastdds::rtps::TransportInterface> transport(descriptor.create_transport());
+  eprosima::fastdds::rtps::LocatorList list;
+  transport->getDefaultUnicastLocators(list, port);
+  return *list.begin();
+}
+
+std::vector<pid_t> own_threads() {
+  std::vector<pid_t> ids;
+  if (DIR* dir = opendir("/proc/self/task")) {
+    while (dirent* e = readdir(dir))
+      if (const long tid = std::strtol(e->d_name, nullptr, 10); tid > 0) ids.push_back(static_cast<pid_t>(tid));
+    closedir(dir);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+bool has_udp_transport(const fdds::DomainParticipantQos& qos) {
+  if (qos.transport().use_builtin_transports) return true;
+  return std::any_of(qos.transport().user_transports.begin(), qos.transport().user_transports.end(), [](const auto& t) {
+    return std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t) != nullptr;
+  });
+}
+
+// One host: discovery's unicast and the user data on shared memory only (ports of this process's own, above), and
+// discovery's multicast (the participant announcements) on UDP. With both transports announcing unicast locators,
+// Fast DDS sends every message once over each: a 1 kHz stream would wake its reader twice per sample.
+void place_on_shared_memory(fdds::DomainParticipantQos& qos, uint32_t block) {
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(shared_memory_locator(block + kMetatrafficPort));
+  builtin.metatrafficMulticastLocatorList.clear();
+  if (has_udp_transport(qos)) {
+    eprosima::fastrtps::rtps::Locator_t multicast;  // 239.255.0.1, port filled in by domain (7400 + 250 d)
+    multicast.kind = LOCATOR_KIND_UDPv4;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(multicast, 239, 255, 0, 1);
+    multicast.port = 0;
+    builtin.metatrafficMulticastLocatorList.push_back(multicast);
+  }
+  qos.wire_protocol().default_unicast_locator_list.clear();
+  qos.wire_protocol().default_unicast_locator_list.push_back(shared_memory_locator(block + kUserPort));
+}
+
+bool has_shared_memory_transport(const fdds::DomainParticipantQos& qos) {
+  if (qos.transport().use_builtin_transports) return true;
+  return std::any_of(qos.transport().user_transports.begin(), qos.transport().user_transports.end(), [](const auto& t) {
+    return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
+  });
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) : name_(options.name), domain_id_(options.domain_id) {
@@ -69,16 +142,23 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     throw DdsError("participant profile '" + options.profile + "' is not in " + file);
   if (!options.name.empty()) qos.name(options.name);
   if (!options.discovery_server.empty()) make_discovery_client(qos, options.discovery_server);
+  shared_memory_ = has_shared_memory_transport(qos);
+  static std::atomic<int> participants_in_process{0};
+  port_block_ = mf::launch::shm_port_block(getpid(), participants_in_process++);
+  if (shared_memory_) place_on_shared_memory(qos, port_block_);
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
-  // any writer's type, nested types included (DESIGN.md, Fast DDS notes). A participant that watches discovery
-  // (the spy's) also asks.
+  // any writer's type, nested types included (DESIGN.md, Fast DDS notes). Every participant runs its client too:
+  // Fast DDS 2.9 matches a server's request reader with every peer, and a peer without the client has no request
+  // writer to answer its initial ACKNACK, which it then resends for good (16 messages a second to each peer,
+  // measured with seven idle participants: 104 a second on each one's discovery port, 9 with the client).
   qos.wire_protocol().builtin.typelookup_config.use_server = true;
-  qos.wire_protocol().builtin.typelookup_config.use_client = options.listener != nullptr;
+  qos.wire_protocol().builtin.typelookup_config.use_client = true;
   participant_ = factory->create_participant(options.domain_id, qos, options.listener, fdds::StatusMask::none());
   if (!participant_)
     throw DdsError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +
                    " with profile '" + options.profile + "'");
   participant_->register_content_filter_factory(kSectionFilterClass, &section_filter_factory());
+  participant_->register_content_filter_factory(kSectionReportFilterClass, &section_report_filter_factory());
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("could not create a publisher or subscriber");
@@ -88,6 +168,7 @@ Participant::~Participant() {
   if (!participant_) return;
   participant_->delete_contained_entities();
   participant_->unregister_content_filter_factory(kSectionFilterClass);
+  participant_->unregister_content_filter_factory(kSectionReportFilterClass);
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
@@ -104,6 +185,63 @@ fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport&
   if (!topic) throw DdsError("could not create topic " + name);
   topics_[name] = topic;
   return topic;
+}
+
+fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description, fdds::DataReaderQos qos,
+                                             fdds::DataReaderListener* listener, const fdds::StatusMask& mask,
+                                             bool stream) {
+  if (!stream || !shared_memory_) return subscriber_->create_datareader(description, qos, listener, mask);
+  std::lock_guard lock(stream_mutex_);
+  if (!stream_locators_.empty()) {
+    qos.endpoint().unicast_locator_list = stream_locators_;
+    return subscriber_->create_datareader(description, qos, listener, mask);
+  }
+  // The first stream reader opens the port. Fast DDS says nothing when a port cannot be opened (another process has
+  // it), but it starts one receive thread for every port it does open: no new thread, try the next port.
+  for (int attempt = 0; attempt < kStreamPortAttempts; ++attempt) {
+    const uint32_t port = port_block_ + kStreamPort + static_cast<uint32_t>(attempt) * 4u * mf::launch::kPortBlockStride;
+    eprosima::fastrtps::rtps::LocatorList_t locators;
+    locators.push_back(shared_memory_locator(port));
+    qos.endpoint().unicast_locator_list = locators;
+    const std::vector<pid_t> before = own_threads();
+    fdds::DataReader* reader = subscriber_->create_datareader(description, qos, listener, mask);
+    if (!reader) return nullptr;
+    std::vector<pid_t> made;
+    const std::vector<pid_t> after = own_threads();
+    std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(made));
+    if (!made.empty()) {
+      stream_locators_ = locators;
+      stream_threads_ = made;
+      spdlog::debug("{}: stream port {} (shared memory), {} receive thread(s)", name_, port, made.size());
+      return reader;
+    }
+    subscriber_->delete_datareader(reader);
+  }
+  spdlog::warn("{}: no shared-memory stream port could be opened; the 1 kHz topics arrive on the default locators",
+               name_);
+  qos.endpoint().unicast_locator_list.clear();
+  shared_memory_ = false;
+  return subscriber_->create_datareader(description, qos, listener, mask);
+}
+
+void Participant::watch_deadline(DeadlineWatched* reader) {
+  std::lock_guard lock(watched_mutex_);
+  watched_.push_back(reader);
+}
+
+void Participant::unwatch_deadline(DeadlineWatched* reader) {
+  std::lock_guard lock(watched_mutex_);
+  watched_.erase(std::remove(watched_.begin(), watched_.end(), reader), watched_.end());
+}
+
+void Participant::check_deadlines(int64_t now_ns) {
+  std::lock_guard lock(watched_mutex_);
+  for (DeadlineWatched* r : watched_) r->check_deadline(now_ns);
+}
+
+std::vector<pid_t> Participant::stream_threads() const {
+  std::lock_guard lock(stream_mutex_);
+  return stream_threads_;
 }
 
 fdds::ContentFilteredTopic* Participant::filtered_topic(fdds::Topic* related, const std::string& filter_name,

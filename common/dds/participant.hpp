@@ -2,15 +2,20 @@
 // One DDS participant per process, made from the XML profiles in deploy/qos/, with the topics it uses.
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <sys/types.h>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -38,6 +43,13 @@ std::string default_qos_file();
 // Loads a profiles file once per process. Throws DdsError naming the file if Fast DDS rejects it.
 void load_qos_profiles(const std::string& file);
 
+// A reader whose stream has a deadline, checked by whoever owns the participant (a service's command thread).
+class DeadlineWatched {
+ public:
+  virtual ~DeadlineWatched() = default;
+  virtual uint64_t check_deadline(int64_t now_ns) = 0;
+};
+
 class Participant {
  public:
   explicit Participant(const ParticipantOptions& options);
@@ -60,6 +72,26 @@ class Participant {
     return make_topic(key, type);
   }
 
+  // A DataReader of this participant's subscriber. A `stream` reader (a 1 kHz topic, TopicSpec::stream) takes its
+  // samples on the process's stream port: a shared-memory port of its own, announced alone, so that a writer on
+  // this host sends each sample once, over shared memory (the profile's UDP transport would carry every sample a
+  // second time), and Fast DDS's thread on that port is the one that feeds the loops (stream_threads()). Where the
+  // profile has no shared memory (across hosts), a stream reader is an ordinary one.
+  eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::TopicDescription* description,
+                                                    eprosima::fastdds::dds::DataReaderQos qos,
+                                                    eprosima::fastdds::dds::DataReaderListener* listener,
+                                                    const eprosima::fastdds::dds::StatusMask& mask, bool stream);
+  // The threads Fast DDS made to receive on the stream port (empty until the first stream reader, or without
+  // shared memory): the real-time policy's feed threads.
+  std::vector<pid_t> stream_threads() const;
+  bool has_shared_memory() const { return shared_memory_; }
+
+  // The readers with a stream deadline (Reader registers itself); check_deadlines() counts their misses up to now
+  // and reports new ones on mf/events (a service's command thread calls it, never a loop).
+  void watch_deadline(DeadlineWatched* reader);
+  void unwatch_deadline(DeadlineWatched* reader);
+  void check_deadlines(int64_t now_ns);
+
   // A ContentFilteredTopic over `related`: DDS SQL (filter_class empty, e.g. "section_id = %0") or a registered
   // filter class (section_filter.hpp).
   eprosima::fastdds::dds::ContentFilteredTopic* filtered_topic(eprosima::fastdds::dds::Topic* related,
@@ -78,6 +110,13 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
+  bool shared_memory_ = false;
+  uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
+  mutable std::mutex stream_mutex_;
+  eprosima::fastrtps::rtps::LocatorList_t stream_locators_;  // empty until opened
+  std::vector<pid_t> stream_threads_;
+  std::mutex watched_mutex_;
+  std::vector<DeadlineWatched*> watched_;
 };
 
 }  // namespace mf::dds

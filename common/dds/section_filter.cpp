@@ -48,10 +48,37 @@ class SectionFilterFactory : public fdds::IContentFilterFactory {
   }
 };
 
+// The byte after section_id (CDR: a boolean is byte-aligned) is CoilFeedback's `report` flag.
+class SectionReportFilter final : public fdds::IContentFilter {
+ public:
+  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const eprosima::fastrtps::rtps::GUID_t&) const override {
+    if (payload.length < 7 || !payload.data) return true;
+    return payload.data[6] != 0;
+  }
+};
+
+class SectionReportFilterFactory : public fdds::IContentFilterFactory {
+ public:
+  ReturnCode_t create_content_filter(const char*, const char*, const fdds::TopicDataType*, const char*,
+                                     const ParameterSeq&, fdds::IContentFilter*& filter) override {
+    if (!filter) filter = new SectionReportFilter();
+    return ReturnCode_t::RETCODE_OK;
+  }
+  ReturnCode_t delete_content_filter(const char*, fdds::IContentFilter* filter) override {
+    delete static_cast<SectionReportFilter*>(filter);
+    return ReturnCode_t::RETCODE_OK;
+  }
+};
+
 }  // namespace
 
 fdds::IContentFilterFactory& section_filter_factory() {
   static SectionFilterFactory factory;
+  return factory;
+}
+
+fdds::IContentFilterFactory& section_report_filter_factory() {
+  static SectionReportFilterFactory factory;
   return factory;
 }
 

@@ -8,8 +8,12 @@
 namespace mf::dds {
 
 inline constexpr const char* kSectionFilterClass = "MAGFLOOR_SECTION";
+// mf/coil_feedback's section reports only (its `report` flag, right after section_id): what the controller reads.
+inline constexpr const char* kSectionReportFilterClass = "MAGFLOOR_SECTION_REPORTS";
 
 // Expression: "section_id = %0"; parameter 0: the section id.
 eprosima::fastdds::dds::IContentFilterFactory& section_filter_factory();
+// Expression: "report = TRUE"; no parameters.
+eprosima::fastdds::dds::IContentFilterFactory& section_report_filter_factory();
 
 }  // namespace mf::dds

@@ -3,5 +3,5 @@ magfloor_library(magfloor_diagnostics
   DEPS nlohmann_json::nlohmann_json fmt::fmt)
 magfloor_gtest(diagnostics_test
   SOURCES tests/sample_format_test.cpp tests/content_filter_test.cpp tests/stream_stats_test.cpp
-          tests/topic_health_test.cpp tests/csv_log_test.cpp
+          tests/topic_health_test.cpp tests/csv_log_test.cpp tests/stream_deadline_test.cpp
   DEPS magfloor_diagnostics)

@@ -31,6 +31,10 @@ class SectionBackend {
   virtual ~SectionBackend() = default;
   virtual int drive_count() const = 0;
   virtual double cycle_s() const = 0;  // the fieldbus period: 0.5 ms at 2 kHz
+  // The longest the service may leave between two cycles while its section rests at 0 A with nothing to do
+  // (FeedbackSchedule::resting). 0: never longer than cycle_s, as a real fieldbus must keep its drives' watchdogs
+  // fed; a simulation has no bus to keep alive.
+  virtual double idle_cycle_s() const { return 0; }
   // One fieldbus cycle: the commands go out, the inputs that arrived come back. Allocation-free, never blocks
   // longer than the cycle.
   virtual void cycle(const DriveCommand* commands, DriveFeedback* feedback) = 0;

@@ -37,7 +37,6 @@ struct SectionInputs {
   const float* target_a = nullptr;    // its currents, coil_count of them
   bool target_enable = false;         // the controller's enable flag in it
   uint64_t target_cycle = 0;          // the controller's cycle counter: a repeated value is not a new sample
-  bool deadline_missed = false;       // DDS reported a missed deadline since the last cycle (reported, not acted on)
   bool controller_alive = true;       // liveliness of the controller
   bool request_drives_on = false;     // operator: enable / disable the drives (edges)
   bool request_drives_off = false;

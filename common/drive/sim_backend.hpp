@@ -19,6 +19,7 @@ struct SimBackendParams {
   double calibration_tolerance = 0.02;
   double cycle_s = 0.0005;        // 2 kHz
   double undervoltage_v = 40;     // drives fault below this DC bus
+  double idle_cycle_s = 0.010;    // a resting section's cycle (no bus watchdog to feed in a simulation)
   uint64_t seed = 1;
   CurrentLoopParams loop;
 };
@@ -30,6 +31,7 @@ class SimSectionBackend : public SectionBackend {
   explicit SimSectionBackend(const SimBackendParams& params);
   int drive_count() const override { return static_cast<int>(drives_.size()); }
   double cycle_s() const override { return params_.cycle_s; }
+  double idle_cycle_s() const override { return params_.idle_cycle_s; }
   void cycle(const DriveCommand* commands, DriveFeedback* feedback) override;
 
   void set_bus_voltage(double volts) { bus_voltage_ = volts; }

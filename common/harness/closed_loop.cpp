@@ -184,7 +184,7 @@ void ClosedLoop::fieldbus_cycle() {
       s.physical_a[i] = static_cast<float>(s.backend.coil_current_a(i / 2, i % 2));
     if (++s.cycle % 2 == 0 || !s.have_report) {  // feedback at 1 kHz, as the amplifier service publishes it
       mf::translate::to_coil_feedback(s.setup.section, out, s.feedback.data(), s.cycle, now_ns_, now_ns_,
-                                      s.own_current_a, s.report);
+                                      s.own_current_a, true, s.report);
       s.have_report = true;
     }
   }

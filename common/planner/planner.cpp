@@ -326,6 +326,15 @@ const PlannerOutput& Planner::update(const PlannerInputs& in) {
   pose_valid_ = in.pose_valid;
   switch (out_.mode) {
     case Mode::kIdle:
+      out_.velocity.setZero();
+      if (in.follow_resting_mover && in.pose_valid) {
+        out_.position[kX] = in.measured[kX];
+        out_.position[kY] = in.measured[kY];
+        out_.position[kGamma] = in.measured[kGamma];
+        out_.position[kAlpha] = out_.position[kBeta] = 0;
+        idle_here();  // the ramps start from here
+      }
+      break;
     case Mode::kLearning:
       out_.velocity.setZero();
       break;

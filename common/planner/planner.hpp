@@ -57,6 +57,9 @@ inline constexpr int64_t kPoseFreshNs = 20'000'000;
 struct PlannerInputs {
   bool pose_valid = false;             // a fresh measured pose this step
   Vector6 measured = Vector6::Zero();  // the measured pose, for ILC
+  // The mover does not levitate (mf/controller/state): an idle reference waits where the mover rests (its x, y and
+  // yaw, at the reference's height), so that enabling the controller lifts it there and not towards the last goal.
+  bool follow_resting_mover = false;
 };
 
 struct PlannerOutput {

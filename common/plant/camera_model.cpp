@@ -36,4 +36,10 @@ bool CameraModel::deliver(double t, CameraFrameOut& out) {
   return true;
 }
 
+double CameraModel::next_delivery_s() const {
+  if (!queue_.empty()) return queue_.front().delivery_time_s;
+  // Jitter is normal: 4 sigma early covers it; a frame is never earlier than the last one left.
+  return std::max(last_delivery_s_, next_capture_s_ + s_.processing_delay_s - 4 * s_.period_jitter * period_s_);
+}
+
 }  // namespace mf::plant

@@ -38,6 +38,9 @@ class CameraModel {
   void observe(double time_s, const Eigen::Matrix<double, 6, 1>& true_pose);
   // The next frame whose delivery time has come, if any.
   bool deliver(double time_s, CameraFrameOut& out);
+  // When the next frame is due out: the first queued one's delivery time or, with none queued yet, the earliest the
+  // next capture could be delivered. For a real-time plant that sleeps until then.
+  double next_delivery_s() const;
   void set_occluded(bool on) { forced_occlusion_ = on; }
   const CameraModelSettings& settings() const { return s_; }
 

@@ -24,6 +24,8 @@ class LaserModel {
   LaserModel(const mf::sensing::LaserRig& rig, const LaserModelSettings& s);
   void observe(double time_s, const Eigen::Vector3d& position_in_global, const Eigen::Matrix3d& mover_to_global);
   bool deliver(double time_s, mf::sensing::LaserDatagram& out);
+  // When the next frame is due out (queued, or the next capture's), for a real-time plant that sleeps until then.
+  double next_delivery_s() const { return queue_.empty() ? next_s_ + s_.delay_s : queue_.front().delivery_s; }
   void set_blocked(int head, bool blocked);
   const mf::sensing::LaserRig& rig() const { return rig_; }
 

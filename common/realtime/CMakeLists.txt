@@ -1,3 +1,3 @@
-add_library(magfloor_realtime INTERFACE)
-target_include_directories(magfloor_realtime INTERFACE ${MAGFLOOR_SOURCE_ROOT})
-magfloor_gtest(realtime_test SOURCES tests/triple_buffer_test.cpp DEPS magfloor_realtime Threads::Threads)
+magfloor_library(magfloor_realtime SOURCES thread_policy.cpp DEPS Threads::Threads)
+magfloor_gtest(realtime_test SOURCES tests/triple_buffer_test.cpp tests/thread_policy_test.cpp tests/mailbox_test.cpp
+  DEPS magfloor_realtime)

@@ -2,10 +2,11 @@
 
 #include "common/dds/reply_cache.hpp"
 
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 
 #include <pthread.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <condition_variable>
@@ -54,6 +55,20 @@ sigset_t block_stop_signals() {
   return set;
 }
 
+constexpr std::chrono::seconds kStopGrace{15};
+// How often the command thread checks the streams' deadlines (and reports new misses on mf/events) at least: the
+// count is exact whenever it looks (StreamDeadline), the event comes this much later at most.
+constexpr int kDeadlineCheckMs = 100;
+
+// A service started by magfloor-launch (which names itself in MAGFLOOR_LAUNCHER_PID) dies with it, SIGKILL
+// included: the kernel sends this process SIGTERM when the launcher goes. False if the launcher is already gone.
+bool die_with_launcher() {
+  const char* launcher = std::getenv("MAGFLOOR_LAUNCHER_PID");
+  if (!launcher || !*launcher) return true;
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  return getppid() == static_cast<pid_t>(std::atoi(launcher));
+}
+
 bool is_for(const mf::msg::Command& c, const std::string& service) {
   return c.target_service() == "*" || c.target_service() == service;
 }
@@ -64,18 +79,94 @@ struct Runtime::Impl {
   std::mutex mutex;
   std::condition_variable cv;
   std::thread signal_thread;
+  std::mutex exit_mutex;
+  std::condition_variable exit_cv;
+  bool exiting = false;  // the runtime is being destroyed: the signal thread ends
   std::thread command_thread;
   std::unique_ptr<mf::dds::Writer<mf::msg::ServiceStatePubSubType>> state_writer;
   std::unique_ptr<mf::dds::Reader<mf::msg::CommandPubSubType>> command_reader;
   std::unique_ptr<mf::dds::Writer<mf::msg::CommandReplyPubSubType>> reply_writer;
   std::function<CommandResult(const mf::msg::Command&)> handler;
   mf::msg::ServiceState state_msg;
+  std::atomic<int64_t> table_due_ns{0};  // when the command thread logs the thread table, once
+  struct Loop {
+    std::string name;
+    double period_s;
+    mf::realtime::LoopStats stats;
+    mf::realtime::LoopStats::Counts last{};
+  };
+  std::mutex loops_mutex;
+  std::vector<std::unique_ptr<Loop>> loops;
+  std::unique_ptr<mf::dds::Writer<mf::msg::LoopReportPubSubType>> loop_writer;
+  int64_t next_loop_report_ns = 0;
 };
+
+namespace {
+
+int64_t resident_kb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Once a second, on the command thread: every loop's lateness (since start and over the last second).
+void report_loops(Runtime::Impl& impl, const std::string& instance) {
+  const int64_t now = mf::dds::monotonic_ns();
+  if (now < impl.next_loop_report_ns) return;
+  impl.next_loop_report_ns = now + 1'000'000'000;
+  std::lock_guard lock(impl.loops_mutex);
+  if (impl.loops.empty()) return;
+  if (!impl.loop_writer) return;
+  const int64_t rss = resident_kb();
+  for (auto& loop : impl.loops) {
+    const auto counts = loop->stats.counts();
+    const auto all = loop->stats.snapshot(counts);
+    const auto window = loop->stats.snapshot(counts, &loop->last);
+    loop->last = counts;
+    mf::msg::LoopReport r;
+    r.instance(mf::translate::bounded(instance, 48));
+    r.loop(mf::translate::bounded(loop->name, 24));
+    const int64_t wall = mf::dds::wall_ns();
+    r.stamp().measured_ns(wall);
+    r.stamp().published_ns(wall);
+    r.period_s(loop->period_s);
+    r.cycles(all.cycles);
+    r.overruns(all.overruns);
+    r.lateness_p50_us(static_cast<float>(all.lateness_p50_us));
+    r.lateness_p99_us(static_cast<float>(all.lateness_p99_us));
+    r.lateness_max_us(static_cast<float>(all.lateness_max_us));
+    r.window_p50_us(static_cast<float>(window.lateness_p50_us));
+    r.window_p99_us(static_cast<float>(window.lateness_p99_us));
+    r.longest_input_gap_ms(static_cast<float>(all.longest_input_gap_ms));
+    r.rss_kb(rss);
+    impl.loop_writer->write(r);
+  }
+}
+
+}  // namespace
+
+mf::realtime::LoopStats& Runtime::loop_stats(const std::string& loop, double period_s) {
+  std::lock_guard lock(impl_->loops_mutex);
+  if (!impl_->loop_writer)
+    impl_->loop_writer = std::make_unique<mf::dds::Writer<mf::msg::LoopReportPubSubType>>(*participant_, mf::dds::kLoopReportTopic);
+  impl_->loops.push_back(std::make_unique<Impl::Loop>());
+  impl_->loops.back()->name = loop;
+  impl_->loops.back()->period_s = period_s;
+  return impl_->loops.back()->stats;
+}
 
 Runtime::~Runtime() {
   request_stop();
   if (impl_ && impl_->command_thread.joinable()) impl_->command_thread.join();
   if (impl_ && impl_->signal_thread.joinable()) {
+    {
+      std::lock_guard lock(impl_->exit_mutex);
+      impl_->exiting = true;
+    }
+    impl_->exit_cv.notify_all();
     pthread_kill(impl_->signal_thread.native_handle(), SIGTERM);
     impl_->signal_thread.join();
   }
@@ -101,17 +192,17 @@ void Runtime::on_command(std::function<CommandResult(const mf::msg::Command&)> h
 }
 
 void Runtime::set_state(Lifecycle state, const std::string& detail) {
-  if (state == Lifecycle::kActive && !threads_raised_) {
-    // Everything is made by now, the readers' data-sharing listeners included: lift DDS's threads (and this
-    // service's helpers) above ordinary processes; the real-time loops stay above them.
-    threads_raised_ = true;
-    // The data-sharing listeners (made with the readers) above the participant's discovery and transport threads,
-    // and those above ordinary processes: they hold locks the real-time loops wait for when a writer matches a
-    // new reader, so leaving them to the normal scheduler would be priority inversion on a busy host.
-    const int raised = mf::realtime::raise_threads_except(participant_threads_, 60);
-    const int participant = mf::realtime::raise_threads_except({}, 40);
-    mf::realtime::use_realtime_scheduling(30);  // this thread reports events and state: above ordinary processes too
-    spdlog::debug("{} threads raised to SCHED_FIFO 60, {} to 40", raised, participant);
+  if (state == Lifecycle::kActive && !threads_placed_) {
+    // Everything is made by now: the stream port's receive thread feeds the loops; every other thread DDS made is
+    // a helper (thread_policy.hpp). The loops place themselves as they start.
+    threads_placed_ = true;
+    auto& policy = mf::realtime::ThreadPolicy::instance();
+    for (const pid_t tid : participant_->stream_threads())
+      spdlog::info("stream receive thread {}: {}", tid,
+                   policy.place(tid, "dds-stream", mf::realtime::ThreadClass::kFeed).text());
+    policy.settle_unplaced();
+    spdlog::info("{}", policy.lock_memory());
+    impl_->table_due_ns = mf::dds::monotonic_ns() + 1'000'000'000;  // the loops have entered by then
   }
   state_ = state;
   auto& m = impl_->state_msg;
@@ -167,6 +258,10 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   }
 
   const sigset_t stop_signals = block_stop_signals();
+  if (!die_with_launcher()) {
+    spdlog::error("the launcher that started {} is gone; not starting", rt->instance_);
+    return 1;
+  }
   route_fastdds_log_to_spdlog();
   try {
     rt->impl_ = std::make_unique<Impl>();
@@ -178,7 +273,6 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     popt.name = rt->instance_;
     popt.discovery_server = opt.discovery_server.empty() ? net.discovery_server() : opt.discovery_server;
     rt->participant_ = std::make_unique<mf::dds::Participant>(popt);
-    rt->participant_threads_ = mf::realtime::thread_ids();  // with the participant's own: left as they are
     rt->events_ = std::make_unique<mf::dds::EventPublisher>(*rt->participant_, rt->instance_);
     auto& impl = *rt->impl_;
     impl.state_writer = std::make_unique<mf::dds::Writer<mf::msg::ServiceStatePubSubType>>(*rt->participant_,
@@ -201,17 +295,34 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
 
   Runtime* self = rt.get();
   rt->impl_->signal_thread = std::thread([self, stop_signals] {
+    auto& impl = *self->impl_;
     int sig = 0;
     sigwait(&stop_signals, &sig);
+    std::unique_lock lock(impl.exit_mutex);
+    if (impl.exiting) return;
     if (!self->stop_requested()) spdlog::info("signal {} received, stopping", sig);
     self->request_stop();
+    // A stop that hangs (a DDS teardown stuck on a dead peer) must not leave the process running, least of all
+    // after its launcher is gone (the signal may be the launcher's death): it ends hard after kStopGrace.
+    if (!impl.exit_cv.wait_for(lock, kStopGrace, [&] { return impl.exiting; })) {
+      std::fprintf(stderr, "%s: not stopped %lld s after signal %d, exiting now\n", self->instance().c_str(),
+                   static_cast<long long>(kStopGrace.count()), sig);
+      _exit(3);
+    }
   });
   rt->impl_->command_thread = std::thread([self] {
     auto& impl = *self->impl_;
+    mf::realtime::ThreadPolicy::instance().enter("mf-commands", mf::realtime::ThreadClass::kHelper);
     mf::msg::Command cmd;
     mf::dds::ReplyCache answered;
     while (!self->stop_requested()) {
-      if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(100))) continue;
+      if (const int64_t due = impl.table_due_ns.load(); due > 0 && mf::dds::monotonic_ns() > due) {
+        impl.table_due_ns = 0;
+        spdlog::info("threads:\n{}", mf::realtime::ThreadPolicy::instance().table());
+      }
+      report_loops(impl, self->instance_);
+      self->participant().check_deadlines(mf::dds::monotonic_ns());
+      if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(kDeadlineCheckMs))) continue;
       while (impl.command_reader->take(cmd)) {
         if (!is_for(cmd, self->service_)) continue;
         CommandResult result{true, self->instance_ + " alive"};

@@ -17,6 +17,7 @@
 #include "common/config/loader.hpp"
 #include "common/dds/event_publisher.hpp"
 #include "common/dds/participant.hpp"
+#include "common/realtime/loop_stats.hpp"
 
 namespace mf::service {
 
@@ -63,6 +64,10 @@ class Runtime {
   // Handles commands addressed to this service's role (or "*") other than ping. Called on the command thread.
   void on_command(std::function<CommandResult(const mf::msg::Command&)> handler);
 
+  // The stats of one of this service's real-time loops, owned by the runtime (they outlive the service) and
+  // reported on mf/service/loop once a second. Call before the loop starts.
+  mf::realtime::LoopStats& loop_stats(const std::string& loop, double period_s);
+
   bool stop_requested() const { return stop_.load(); }
   // Sleeps until stop is requested or the timeout passes; true if stop was requested.
   bool wait_for_stop(std::chrono::milliseconds timeout);
@@ -70,9 +75,10 @@ class Runtime {
 
   ~Runtime();
 
+  struct Impl;  // runtime.cpp's
+
  private:
   Runtime() = default;
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string service_;
   std::string instance_;
@@ -82,8 +88,7 @@ class Runtime {
   std::unique_ptr<mf::dds::EventPublisher> events_;
   std::atomic<bool> stop_{false};
   Lifecycle state_ = Lifecycle::kConfigured;
-  bool threads_raised_ = false;
-  std::vector<long> participant_threads_;
+  bool threads_placed_ = false;
 };
 
 // main() of a per-mover service (one process per mover, `--mover ID`): `Service(rt, mover_index).run()`.

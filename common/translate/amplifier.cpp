@@ -28,8 +28,9 @@ uint8_t drive_state_code(mf::drive::DriveState s) {
 
 void to_coil_feedback(const mf::drive::SectionConfig& c, const mf::drive::SectionOutputs& out,
                       const mf::drive::DriveFeedback* fb, uint64_t cycle, int64_t measured_ns, int64_t now_ns,
-                      double supply_current_a, mf::msg::CoilFeedback& msg) {
+                      double supply_current_a, bool report, mf::msg::CoilFeedback& msg) {
   msg.section_id(static_cast<uint16_t>(c.section_id));
+  msg.report(report);
   msg.stamp().measured_ns(measured_ns);
   msg.stamp().published_ns(now_ns);
   msg.cycle(cycle);

@@ -73,4 +73,52 @@ void to_controller_status(const mf::control::ControllerOutputs& out, uint16_t mo
   msg.estimator_enabled(estimator_enabled);
 }
 
+ControllerStateView controller_state_view(const mf::control::ControllerOutputs& out, bool levitating) {
+  return {out.state, out.state == mf::control::ControllerState::kShutOff ? out.shutoff : mf::control::Shutoff::kNone,
+          out.state == mf::control::ControllerState::kShutOff ? out.shutoff_section : -1, levitating};
+}
+
+void to_controller_state(const ControllerStateView& view, uint16_t mover_id, int64_t measured_ns, int64_t now_ns,
+                         mf::msg::ControllerState& msg) {
+  msg.mover_id(mover_id);
+  msg.stamp().measured_ns(measured_ns);
+  msg.stamp().published_ns(now_ns);
+  msg.state(static_cast<uint8_t>(view.state));
+  msg.shutoff_reason(static_cast<uint8_t>(view.shutoff));
+  msg.shutoff_section(static_cast<int16_t>(view.shutoff_section));
+  msg.levitating(view.levitating);
+}
+
+ControllerStateView from_controller_state(const mf::msg::ControllerState& msg) {
+  return {static_cast<mf::control::ControllerState>(msg.state()), static_cast<mf::control::Shutoff>(msg.shutoff_reason()),
+          msg.shutoff_section(), msg.levitating()};
+}
+
+uint64_t pack(const ControllerStateView& v) {
+  return static_cast<uint64_t>(v.state) | static_cast<uint64_t>(v.shutoff) << 8 |
+         static_cast<uint64_t>(static_cast<uint16_t>(v.shutoff_section)) << 16 | static_cast<uint64_t>(v.levitating) << 32;
+}
+
+ControllerStateView unpack(uint64_t w) {
+  return {static_cast<mf::control::ControllerState>(w & 0xff), static_cast<mf::control::Shutoff>((w >> 8) & 0xff),
+          static_cast<int16_t>(static_cast<uint16_t>((w >> 16) & 0xffff)), ((w >> 32) & 1) != 0};
+}
+
+std::string not_levitating_reason(const ControllerStateView& v) {
+  using S = mf::control::ControllerState;
+  if (v.levitating) return "";
+  switch (v.state) {
+    case S::kIdle: return "the mover is not levitating: its drives are off (ctl enable)";
+    case S::kDrivesEnabled: return "the mover is not levitating: drives on, control off (ctl enable)";
+    case S::kActive: return "the mover is not levitating yet: it is lifting off or settling";
+    case S::kShutOff: {
+      std::string why = std::string("the mover is not levitating: its controller shut off (") +
+                        mf::control::shutoff_name(v.shutoff);
+      if (v.shutoff == mf::control::Shutoff::kSectionFault) why += ", section " + std::to_string(v.shutoff_section);
+      return why + "); ctl reset, then ctl enable";
+    }
+  }
+  return "the mover is not levitating";
+}
+
 }  // namespace mf::translate

@@ -3,11 +3,13 @@
      shared memory plus UDP bound to the loopback interface only (an interface whitelist). Deployment profiles
      that use real interfaces are opt-in (the installation's network.participant_profile).
      Topic profiles: deploy/topics.textproto lists each topic with its writer, readers, rate and these names.
-     Data sharing: AUTOMATIC on the sensor, pose, reference and truth streams (same-host readers get each sample
-     from shared memory through their own listener thread, which the services raise above discovery, see
-     common/realtime/scheduling.hpp); OFF where readers filter by content (mf/coil_targets, mf/coil_feedback) or
-     are many (mf/controller/status, one per amplifier), since a data-sharing reader filters on its own side and
-     would wake for every section's sample. -->
+     Streams (the 1 kHz topics, stream: true in the table) are best effort, keep last 1, and carry no DDS
+     deadline: Fast DDS 2.9 re-arms a deadline timer on its event thread for every sample written and every sample
+     read, a wake-up each (a 1 kHz relay cost 20 % of a core with it, 13 % without, on this project's 2-core host).
+     Each stream's deadline is in the topic table and is counted by its consumer's own loop. Their readers take
+     them on the process's stream port, shared memory only (common/dds/participant.hpp): a reader that announced
+     this profile's UDP locator too would be sent every sample twice. Data sharing cannot carry them: Fast DDS
+     2.9 turns it off for keyed types, and every stream is keyed. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -88,9 +90,8 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -100,8 +101,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -111,9 +111,8 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -123,8 +122,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -134,9 +132,8 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -146,8 +143,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -158,7 +154,7 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -168,7 +164,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -178,9 +174,8 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -190,8 +185,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -202,7 +196,7 @@
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -212,7 +206,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -223,7 +217,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -235,7 +228,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
@@ -246,7 +238,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -258,20 +249,17 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- mf/controller/status: 1 kHz controller status; its short automatic liveliness tells amplifiers the controller is gone -->
+    <!-- mf/controller/status: 1 kHz controller status, for the HMI, the recorder and the spy -->
     <data_writer profile_name="mf.controller.status.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>40000000</nanosec></announcement_period></liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
@@ -282,8 +270,32 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration></liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- mf/controller/state: the controller's state on change; its automatic liveliness (250 ms lease, asserted
+         every 100 ms by the participant to every other participant) tells an amplifier that its controller is gone.
+         The targets' own deadline (amplifier.target_deadline_s) fails a section safe much sooner when the
+         controller dies while it drives it; this is the second way, for a controller that stops without a word. -->
+    <data_writer profile_name="mf.controller.state.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period></liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="mf.controller.state.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
@@ -372,13 +384,15 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- mf/service/state: service lifecycle; liveliness shows a dead process -->
+    <!-- mf/service/state: service lifecycle; liveliness (2 s lease, asserted every second) shows a dead process.
+         Each participant's liveliness goes to every other one: with the 16 of a MagFloor, a shorter period is
+         hundreds of wake-ups a second on every host. -->
     <data_writer profile_name="mf.service.state.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>400000000</nanosec></announcement_period></liveliness>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>1</sec><nanosec>0</nanosec></announcement_period></liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -390,7 +404,28 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec><nanosec>0</nanosec></lease_duration></liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- mf/service/loop: once a second per real-time loop, its lateness -->
+    <data_writer profile_name="mf.service.loop.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="mf.service.loop.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>

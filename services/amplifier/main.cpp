@@ -7,7 +7,6 @@
 
 #include <atomic>
 #include <mutex>
-#include <semaphore>
 #include <thread>
 
 #include <fmt/format.h>
@@ -15,11 +14,14 @@
 
 #include "coilsPubSubTypes.h"
 #include "common/dds/clock.hpp"
+#include "common/dds/latest_sample.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/drive/feedback_schedule.hpp"
 #include "common/drive/from_config.hpp"
 #include "common/realtime/periodic_timer.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
+#include "common/realtime/wakeup.hpp"
 #include "common/realtime/triple_buffer.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/amplifier.hpp"
@@ -38,14 +40,10 @@ class AmplifierService {
         setup_(s),
         backend_(s.backend),
         filter_(mf::dds::section_filter(mf::dds::kCoilTargetsTopic, static_cast<unsigned>(s.section.section_id))),
-        targets_(rt.participant(), mf::dds::kCoilTargetsTopic, &rt.events(), &filter_,
-                 [&](auto& q) {  // the deadline is the installation's (fetched profile, then overridden)
-                   const auto ns = static_cast<int64_t>(s.section.target_deadline_s * 1e9);
-                   q.deadline().period = eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1'000'000'000),
-                                                                       static_cast<uint32_t>(ns % 1'000'000'000));
-                 }),
-        controller_(rt.participant(), mf::dds::kControllerStatusTopic, nullptr),
-        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()) {
+        targets_(rt.participant(), mf::dds::kCoilTargetsTopic, &rt.events(), &filter_, [this] { wake_if_resting(); }),
+        controller_(rt.participant(), mf::dds::kControllerStateTopic, nullptr),
+        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()),
+        loop_stats_(rt.loop_stats("fieldbus", s.section.cycle_s)) {
     section_.configure(s.section);
     supply_.configure(s.supply);
     if (s.partner >= 0) {
@@ -56,52 +54,62 @@ class AmplifierService {
 
   int run() {
     rt_.on_command([this](const mf::msg::Command& c) { return on_command(c); });
-    std::thread receive([this] { receive_loop(); });
     std::thread publish([this] { publish_loop(); });
     std::thread loop([this] { realtime_loop(); });
     rt_.set_state(mf::service::Lifecycle::kActive,
                   fmt::format("section {}: {} coils, {} drives", setup_.section.section_id, setup_.section.coil_count,
                               setup_.section.drive_count()));
-    while (!rt_.wait_for_stop(std::chrono::milliseconds(2))) {
+    // Woken by the fieldbus thread when it has something to tell (a state change, an event), else every 100 ms.
+    while (!rt_.stop_requested()) {
+      news_.wait_for(std::chrono::milliseconds(100));
       report_events();
       log_state_change();
     }
     loop.join();
-    receive.join();
     publish.join();
     report_events();
     return 0;
   }
 
-  // DDS in, on its own thread: the newest own-section targets, the controller's liveliness, the partner's draw.
-  void receive_loop() {
-    mf::realtime::use_realtime_scheduling(79);  // the targets' way in: as urgent as the fieldbus
-    mf::msg::CoilTargets t;
-    mf::msg::CoilFeedback partner_msg;
-    mf::msg::ControllerStatus status;
-    while (!rt_.stop_requested()) {
-      if (targets_.wait_for_data(std::chrono::milliseconds(5)) && targets_.take_latest(t)) {
-        inbox_.write_slot() = t;
-        inbox_.publish();
-      }
-      while (controller_.take(status)) {
-      }
-      const auto live = controller_.health();
-      controller_alive_ = (live.liveliness_lost == 0 && live.liveliness_regained == 0) ||
-                          live.liveliness_regained > live.liveliness_lost;
-      deadline_missed_total_ = targets_.health().deadline_missed;
-      if (partner_)
-        while (partner_->take(partner_msg)) partner_current_ = partner_msg.supply_current_a();
-    }
+  // A resting section's fieldbus sleeps up to the backend's idle cycle: targets (on the receive thread) and commands
+  // wake it. Sequentially consistent with the fieldbus's own check before it sleeps (rest()).
+  void wake_if_resting() {
+    if (resting_.load()) wake_.post();
+  }
+  bool requests_pending() const { return drives_on_ || drives_off_ || fault_reset_ || self_test_ || inject_pending_; }
+
+  // The fieldbus of a resting section (FeedbackSchedule::resting) on a backend that allows it: sleeps up to
+  // idle_cycle_s unless something came since it looked. Returns the time slept, ns.
+  int64_t rest(uint64_t targets_seen) {
+    const int64_t start = mf::dds::monotonic_ns();
+    resting_ = true;
+    // Until the next point of the idle cycle's grid (with the other sections' on this host).
+    const int64_t idle_ns = static_cast<int64_t>(backend_.idle_cycle_s() * 1e9);
+    const int64_t until_ns = mf::realtime::next_grid_point(start + 1, idle_ns);
+    if (targets_.received() == targets_seen && !requests_pending())
+      wake_.wait_for(std::chrono::nanoseconds(until_ns - start));
+    resting_ = false;
+    wake_.drain();
+    return mf::dds::monotonic_ns() - start;
   }
 
-  // DDS out, on its own thread: whatever feedback the fieldbus thread last handed over.
+  // The controller's liveliness, as its mf/controller/state writer's automatic liveliness tells it.
+  bool controller_alive() const {
+    const auto live = controller_.health();
+    return (live.liveliness_lost == 0 && live.liveliness_regained == 0) || live.liveliness_regained > live.liveliness_lost;
+  }
+
+  // DDS out, on its own thread (the fieldbus's DDS half): whatever feedback the fieldbus thread last handed over.
   void publish_loop() {
+    mf::realtime::ThreadPolicy::instance().enter("mf-feedback", mf::realtime::ThreadClass::kLoop);
     mf::msg::CoilFeedback msg;
     while (!rt_.stop_requested()) {
       // Woken by the fieldbus thread (a semaphore post never blocks it), or every 10 ms to notice a stop.
-      outbox_ready_.try_acquire_for(std::chrono::milliseconds(10));
-      if (outbox_.take(msg)) feedback_.write(msg);
+      outbox_ready_.wait_for(std::chrono::milliseconds(10));
+      if (!outbox_.take(msg)) continue;
+      // A report the fieldbus made since the last write rides on this sample, should a newer one have replaced it.
+      if (report_pending_.exchange(false)) msg.report(true);
+      feedback_.write(msg);
     }
   }
 
@@ -109,14 +117,22 @@ class AmplifierService {
   mf::service::CommandResult on_command(const mf::msg::Command& c) {
     if (c.section_id() >= 0 && c.section_id() != setup_.section.section_id) return {false, "not this section"};
     switch (c.kind()) {
-      case mf::msg::CMD_DRIVER_ENABLE: drives_on_ = true; return {true, "drives enabling"};
-      case mf::msg::CMD_DRIVER_DISABLE: drives_off_ = true; return {true, "drives disabled"};
+      case mf::msg::CMD_DRIVER_ENABLE:
+        drives_on_ = true;
+        wake_if_resting();
+        return {true, "drives enabling"};
+      case mf::msg::CMD_DRIVER_DISABLE:
+        drives_off_ = true;
+        wake_if_resting();
+        return {true, "drives disabled"};
       case mf::msg::CMD_RESET:
         fault_reset_ = true;
+        wake_if_resting();
         return {true, "fault reset"};
       case mf::msg::CMD_SELF_TEST: {
         self_test_done_ = false;
         self_test_ = true;
+        wake_if_resting();
         const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
         while (!self_test_done_ && std::chrono::steady_clock::now() < until)
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -130,9 +146,13 @@ class AmplifierService {
         const auto fault = space == std::string::npos ? md::InjectedFault::kNone : md::parse_injected_fault(text.substr(space + 1));
         if (fault == md::InjectedFault::kNone || drive < 0 || drive >= setup_.section.drive_count())
           return {false, "sim fault: DRIVE open-output1|open-output2|swapped-outputs|never-enables|lost-communication"};
-        std::lock_guard lock(inject_mutex_);
-        inject_drive_ = drive;
-        inject_fault_ = fault;
+        {
+          std::lock_guard lock(inject_mutex_);
+          inject_drive_ = drive;
+          inject_fault_ = fault;
+        }
+        inject_pending_ = true;
+        wake_if_resting();
         return {true, "injected"};
       }
       default: return {false, "the amplifier does not handle this command"};
@@ -151,26 +171,31 @@ class AmplifierService {
   }
 
   void realtime_loop() {
-    spdlog::info("fieldbus thread: {}", mf::realtime::use_realtime_scheduling(80));
+    spdlog::info("fieldbus thread: {}",
+                 mf::realtime::ThreadPolicy::instance().enter("mf-fieldbus", mf::realtime::ThreadClass::kLoop).text());
+    mf::realtime::ThreadPolicy::prefault_stack();
     const auto period_ns = static_cast<int64_t>(setup_.section.cycle_s * 1e9);
     const int drives = setup_.section.drive_count();
     std::array<md::DriveFeedback, md::kMaxDrives> fb{};
     mf::msg::CoilTargets targets;
     double own_current = 0, bus = setup_.supply.voltage_v;
-    uint64_t cycle = 0, deadline_seen = 0;
+    uint64_t cycle = 0;
     int published_state = -1;
+    int64_t last_targets_ns = 0;
+    mf::msg::CoilFeedback partner_msg;
+    md::FeedbackSchedule schedule;
     mf::realtime::PeriodicTimer timer(period_ns);
+    double cycle_s = setup_.section.cycle_s;  // since the last cycle: longer after a rest
     while (!rt_.stop_requested()) {
       md::SectionInputs in;
       in.now_ns = mf::dds::monotonic_ns();
-      in.new_targets = inbox_.take(targets);  // never waits: DDS runs on receive_loop()
+      const uint64_t targets_seen = targets_.received();
+      in.new_targets = targets_.take(targets);  // never waits: the receive thread filled it
       in.target_a = targets.current_a().data();
       in.target_enable = targets.enable();
       in.target_cycle = targets.cycle();
-      const uint64_t missed = deadline_missed_total_.load();
-      in.deadline_missed = missed != deadline_seen && !in.new_targets;
-      deadline_seen = missed;
-      in.controller_alive = controller_alive_.load();
+      in.controller_alive = controller_alive();
+      if (partner_ && partner_->take(partner_msg)) partner_current_ = partner_msg.supply_current_a();
       in.request_drives_on = drives_on_.exchange(false);
       in.request_drives_off = drives_off_.exchange(false);
       in.request_fault_reset = fault_reset_.exchange(false);
@@ -179,34 +204,52 @@ class AmplifierService {
       if (inject_mutex_.try_lock()) {
         if (inject_drive_ >= 0) backend_.inject(inject_drive_, inject_fault_);
         inject_drive_ = -1;
+        inject_pending_ = false;
         inject_mutex_.unlock();
+      }
+      // The longest wait between two targets while the section follows them (an idle section expects none).
+      if (in.new_targets) {
+        if (published_state == static_cast<int>(md::SectionState::kActive)) loop_stats_.record_input_gap(in.now_ns - last_targets_ns);
+        last_targets_ns = in.now_ns;
       }
       const auto& out = section_.update(in, fb.data());
       // Targets are expected only while the section follows them: an idle or released section misses no deadline.
-      targets_.set_deadline_events(out.state == md::SectionState::kActive);
+      targets_.reader().set_deadline_events(out.state == md::SectionState::kActive);
       const int64_t sent_ns = mf::dds::wall_ns();
       backend_.cycle(out.commands.data(), fb.data());
       // The supply (simulated with the drives): this section's draw plus its partner's.
       own_current = md::section_supply_current_a(fb.data(), drives, bus, setup_.section.ticks_per_a);
-      bus = supply_.update(own_current + partner_current_.load(), setup_.section.cycle_s);
+      bus = supply_.update(own_current + partner_current_, cycle_s);
       backend_.set_bus_voltage(bus);
-      // Feedback at 1 kHz, every other fieldbus cycle (the topic's rate is 1-2 kHz): the controller runs at 1 kHz,
-      // and on one machine eight sections at 2 kHz would cost more than they tell. A state change goes out at once.
-      const bool changed = static_cast<int>(out.state) != published_state;
-      if (++cycle % 2 == 0 || changed) {
+      // Feedback at 1 kHz while current flows (every other cycle), only the section reports while it rests, a state
+      // change at once (common/drive/feedback_schedule.hpp).
+      const auto decision = schedule.next(++cycle, in.now_ns, out, fb.data(), drives, setup_.section.ticks_per_a);
+      if (decision.publish) {
         mf::translate::to_coil_feedback(setup_.section, out, fb.data(), cycle, sent_ns, mf::dds::wall_ns(), own_current,
-                                        outbox_.write_slot());
+                                        decision.report, outbox_.write_slot());
+        if (decision.report) report_pending_ = true;
         outbox_.publish();
-        outbox_ready_.release();
+        outbox_ready_.post();
         published_state = static_cast<int>(out.state);
       }
-      collect_events(out.events, out.state);
+      if (collect_events(out.events, out.state)) news_.post();
+      if (backend_.idle_cycle_s() > 0 && schedule.resting()) {
+        const int64_t slept = rest(targets_seen);
+        cycle_s = std::min(static_cast<double>(slept) * 1e-9, backend_.idle_cycle_s()) + setup_.section.cycle_s;
+        timer.anchor();  // the bus clock starts again from here
+        continue;
+      }
+      cycle_s = setup_.section.cycle_s;
       timer.wait_next();
+      loop_stats_.record(timer.lateness_ns(), timer.lateness_ns() >= period_ns);
     }
   }
 
-  // The fieldbus thread only raises flags; report_events() (the main thread) turns them into mf/events.
-  void collect_events(const md::SectionEvents& e, md::SectionState state) {
+  // The fieldbus thread only raises flags; report_events() (the main thread) turns them into mf/events. True when
+  // there is news for the main thread.
+  bool collect_events(const md::SectionEvents& e, md::SectionState state) {
+    const bool news = e.failsafe_deadline || e.failsafe_liveliness || e.resumed || e.fault || e.non_finite ||
+                      e.self_test_done || static_cast<int>(state) != state_.load(std::memory_order_relaxed);
     if (e.failsafe_deadline) ev_deadline_ = true;
     if (e.failsafe_liveliness) ev_liveliness_ = true;
     if (e.resumed) ev_resumed_ = true;
@@ -220,6 +263,7 @@ class AmplifierService {
     }
     if (e.self_test_done) self_test_done_ = true;
     state_ = static_cast<int>(state);
+    return news;
   }
 
   void log_state_change() {
@@ -266,21 +310,23 @@ class AmplifierService {
   md::SectionController section_;
   md::SupplyModel supply_;
   mf::dds::ContentFilter filter_;
-  mf::dds::Reader<mf::msg::CoilTargetsPubSubType> targets_;
-  mf::dds::Reader<mf::msg::ControllerStatusPubSubType> controller_;
+  // Before the readers: their receive threads use these from the first sample on.
+  mf::realtime::Wakeup wake_;
+  std::atomic<bool> resting_{false}, inject_pending_{false}, report_pending_{false};
+  mf::dds::LatestSample<mf::msg::CoilTargetsPubSubType> targets_;
+  mf::dds::Reader<mf::msg::ControllerStatePubSubType> controller_;
   mf::dds::Writer<mf::msg::CoilFeedbackPubSubType> feedback_;
   std::optional<mf::dds::ContentFilter> partner_filter_;
-  std::optional<mf::dds::Reader<mf::msg::CoilFeedbackPubSubType>> partner_;
+  std::optional<mf::dds::LatestSample<mf::msg::CoilFeedbackPubSubType>> partner_;
   std::atomic<bool> drives_on_{false}, drives_off_{false}, fault_reset_{false}, self_test_{false}, self_test_done_{false};
   std::atomic<bool> ev_deadline_{false}, ev_liveliness_{false}, ev_resumed_{false}, ev_fault_{false}, ev_non_finite_{false};
   std::atomic<int> ev_fault_drive_{-1}, ev_bad_coil_{-1}, state_{0};
   int logged_state_ = 0;
-  mf::realtime::TripleBuffer<mf::msg::CoilTargets> inbox_;
   mf::realtime::TripleBuffer<mf::msg::CoilFeedback> outbox_;
-  std::counting_semaphore<1 << 20> outbox_ready_{0};
-  std::atomic<bool> controller_alive_{true};
-  std::atomic<uint64_t> deadline_missed_total_{0};
-  std::atomic<double> partner_current_{0};
+  mf::realtime::Wakeup outbox_ready_;
+  mf::realtime::Wakeup news_;
+  double partner_current_ = 0;  // fieldbus thread only
+  mf::realtime::LoopStats& loop_stats_;
   std::mutex inject_mutex_;
   int inject_drive_ = -1;
   md::InjectedFault inject_fault_ = md::InjectedFault::kNone;

@@ -12,7 +12,7 @@
 #include "common/dds/listeners.hpp"
 #include "common/dds/writer.hpp"
 #include "common/net/udp_socket.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/sensing.hpp"
 #include "sensorPubSubTypes.h"
@@ -39,11 +39,17 @@ int run(mf::service::Runtime& rt, const std::string& listen, int port_override) 
     mf::dds::DropCount& d = drops[reason];
     if (d.add(now)) spdlog::warn("camera-gw: dropped a datagram: {} ({} so far)", what, d.count);
   };
-  spdlog::info("sensor thread: {}", mf::realtime::use_realtime_scheduling(80));
+  auto& stats = rt.loop_stats("datagram", 1.0 / cam.frame_rate_hz());
+  spdlog::info("sensor thread: {}",
+               mf::realtime::ThreadPolicy::instance().enter("mf-camera", mf::realtime::ThreadClass::kLoop).text());
+  mf::realtime::ThreadPolicy::prefault_stack();
+  int64_t last_received = 0;
   while (!rt.stop_requested()) {
     const long n = socket.receive(buffer.data(), buffer.size(), 100);
     if (n <= 0) continue;
     const int64_t received = mf::dds::wall_ns();
+    if (last_received) stats.record_input_gap(received - last_received);
+    last_received = received;
     if (n > static_cast<long>(mf::sensing::kViconMaxDatagramBytes)) {
       drop(static_cast<int>(mf::sensing::ViconError::kOversized), fmt::format("oversized ({} bytes)", n), received);
       continue;
@@ -63,6 +69,8 @@ int run(mf::service::Runtime& rt, const std::string& listen, int port_override) 
       msg.stamp().published_ns(mf::dds::wall_ns());
       writer.write(msg);
       ++published;
+      // A datagram has no send time: its lateness is the gateway's own time from receive to hand-over.
+      stats.record(msg.stamp().published_ns() - received, false);
     }
   }
   uint64_t dropped = 0;

@@ -1,10 +1,12 @@
-// controller: one process per mover (issue 7). The common/control core at 1 kHz on its own thread: the newest
+// controller: one process per mover (issue 7). The common/control core at 1 kHz on its own thread, each cycle
+// started by a new pose (common/realtime/sample_clock.hpp: at the latest a period after the last): the newest
 // mf/pose and mf/reference, the sections' reports from mf/coil_feedback, targets on mf/coil_targets for the
 // sections with active coils, mf/controller/status every cycle. Commands reach the 1 kHz thread through a mailbox
-// it polls with try_lock; shut-off events leave it through atomics. With controller.autostart, a sequencing
-// thread runs the amplifier self-test, enables the drives, lifts the mover off and turns the integrators on.
+// it polls without waiting (common/realtime/mailbox.hpp); shut-offs and state changes leave it through atomics
+// and a wake-up of the main thread, which posts the event and writes mf/controller/state. With
+// controller.autostart, a sequencing thread runs the amplifier self-test, enables the drives, lifts the mover off
+// and turns the integrators on.
 #include <atomic>
-#include <future>
 #include <mutex>
 #include <thread>
 
@@ -19,8 +21,11 @@
 #include "common/dds/command_client.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/realtime/periodic_timer.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/loop_stats.hpp"
+#include "common/realtime/mailbox.hpp"
+#include "common/realtime/sample_clock.hpp"
+#include "common/realtime/thread_policy.hpp"
+#include "common/realtime/wakeup.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/controller.hpp"
 #include "controllerPubSubTypes.h"
@@ -31,14 +36,14 @@ namespace mc = mf::control;
 
 namespace {
 
-// An operation on the core that the 1 kHz thread carries out; the asking thread waits for its verdict.
+// An operation on the core that the 1 kHz thread carries out; the asking thread waits for its verdict (empty:
+// done, else why not).
 struct Request {
   enum Kind { kEnableDrives, kDisableDrives, kEnableControl, kDisableControl, kKi, kReset, kGain, kEstimator } kind;
   bool on = false;
   std::string gain;
   int axis = 0;
   double value = 0;
-  std::promise<std::string> verdict;
 };
 
 struct SectionInfo {
@@ -57,9 +62,11 @@ class ControllerService {
         map_(mf::stator::CoilMap::from_config(inst_.stator())),
         poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()),
         references_(rt.participant(), mf::dds::kReferenceTopic, &rt.events()),
-        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()),
+        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events(), &report_filter_),
         targets_(rt.participant(), mf::dds::kCoilTargetsTopic, &rt.events()),
-        status_(rt.participant(), mf::dds::kControllerStatusTopic, &rt.events()) {
+        status_(rt.participant(), mf::dds::kControllerStatusTopic, &rt.events()),
+        state_writer_(rt.participant(), mf::dds::kControllerStateTopic, &rt.events()),
+        loop_stats_(rt.loop_stats("cycle", 1.0 / inst_.controller().rate_hz())) {
     core_.configure(mc::controller_settings(inst_, mover_index), &model_, &map_);
     for (const auto& s : inst_.stator().sections()) {
       const int coils = static_cast<int>(s.rows() * s.cols());
@@ -79,9 +86,13 @@ class ControllerService {
     rt_.set_state(mf::service::Lifecycle::kActive,
                   fmt::format("mover {}: {} coils in {} sections, estimator {}", mover_id_, map_.coils().size(),
                               sections_.size(), core_.settings().estimator_enabled ? "on" : "off"));
+    publish_state();
     int64_t last_gap_log = 0;
-    while (!rt_.wait_for_stop(std::chrono::milliseconds(2))) {
+    // Woken by the 1 kHz thread when the state changed or the mover shut off, else every 100 ms.
+    while (!rt_.stop_requested()) {
+      news_.wait_for(std::chrono::milliseconds(100));
       report_shutoff();
+      publish_state();
       const int64_t now = mf::dds::monotonic_ns();
       if (now - last_gap_log > 1'000'000'000 && worst_gap_.load() >= 3) {
         spdlog::warn("the pose went {} controller cycles without a new frame (a stale shut-off comes at {})",
@@ -92,32 +103,21 @@ class ControllerService {
     loop.join();
     if (sequencer.joinable()) sequencer.join();
     report_shutoff();
+    publish_state();
     return 0;
   }
 
  private:
   // ---- commands (command thread) -----------------------------------------------------------------------------
-  std::string ask(std::unique_ptr<Request> req) {
-    auto verdict = req->verdict.get_future();
-    {
-      std::lock_guard lock(mailbox_mutex_);
-      mailbox_ = req.get();
-    }
-    if (verdict.wait_for(std::chrono::seconds(1)) != std::future_status::ready) {
-      std::lock_guard lock(mailbox_mutex_);
-      if (mailbox_ == req.get()) {
-        mailbox_ = nullptr;
-        return "the controller's 1 kHz loop did not take the command";
-      }
-      verdict.wait();
-    }
-    return verdict.get();
+  std::string ask(Request& req) {
+    const auto verdict = mailbox_.ask(req, std::chrono::seconds(1));
+    return verdict ? *verdict : "the controller's 1 kHz loop did not take the command within 1 s";
   }
   std::string ask(Request::Kind kind, bool on = false) {
-    auto r = std::make_unique<Request>();
-    r->kind = kind;
-    r->on = on;
-    return ask(std::move(r));
+    Request r;
+    r.kind = kind;
+    r.on = on;
+    return ask(r);
   }
 
   std::vector<mf::dds::CommandAnswer> to_amplifiers(mf::msg::CommandKind kind, std::chrono::milliseconds timeout) {
@@ -162,11 +162,11 @@ class ControllerService {
   mf::service::CommandResult set_parameter(const std::string& path, double value) {
     // controller.gains.kp.x etc.: within the installation's bounds and the allowed change factors.
     static const char* kAxes[] = {"x", "y", "z", "alpha", "beta", "gamma"};
-    auto r = std::make_unique<Request>();
+    Request r;
     if (path == "controller.estimator.enabled") {
-      r->kind = Request::kEstimator;
-      r->on = value != 0;
-      return result(ask(std::move(r)), value != 0 ? "state estimator on" : "state estimator off");
+      r.kind = Request::kEstimator;
+      r.on = value != 0;
+      return result(ask(r), value != 0 ? "state estimator on" : "state estimator off");
     }
     const std::string prefix = "controller.gains.";
     if (path.rfind(prefix, 0) != 0) return {false, "the controller sets controller.gains.* and controller.estimator.enabled"};
@@ -174,16 +174,17 @@ class ControllerService {
     if (auto why = mf::config::set_parameter(copy, path, value); !why.empty()) return {false, why};
     const std::string rest = path.substr(prefix.size());  // "kp.x"
     const auto dot = rest.find('.');
-    r->kind = Request::kGain;
-    r->gain = rest.substr(0, dot);
-    r->axis = -1;
+    r.kind = Request::kGain;
+    r.gain = rest.substr(0, dot);
+    r.axis = -1;
     for (int a = 0; a < 6; ++a)
-      if (dot != std::string::npos && rest.substr(dot + 1) == kAxes[a]) r->axis = a;
-    r->value = value;
-    return result(ask(std::move(r)), fmt::format("{} = {:g}", path, value));
+      if (dot != std::string::npos && rest.substr(dot + 1) == kAxes[a]) r.axis = a;
+    r.value = value;
+    return result(ask(r), fmt::format("{} = {:g}", path, value));
   }
 
-  void apply(Request& r) {
+  // On the 1 kHz thread, between two cycles. A command's verdict text is the one allocation a cycle may make.
+  std::string apply(Request& r) {
     std::string v;
     switch (r.kind) {
       case Request::kEnableDrives: v = core_.enable_drives(); break;
@@ -195,7 +196,7 @@ class ControllerService {
       case Request::kGain: v = core_.set_gain(r.gain, r.axis, r.value); break;
       case Request::kEstimator: core_.set_estimator_enabled(r.on); break;
     }
-    r.verdict.set_value(v);
+    return v;
   }
 
   // ---- the 1 kHz loop ----------------------------------------------------------------------------------------
@@ -224,53 +225,99 @@ class ControllerService {
     }
   }
 
+  // Waits for this mover's next pose until the cycle is due (sample_clock.hpp); true if one came. Other movers'
+  // poses wake the wait too and are passed over.
+  bool wait_for_pose(mf::realtime::SampleClock& clock, mc::ControllerInputs& in, int64_t& pose_ns, int64_t& due_ns) {
+    const uint32_t frame_before = in.frame;
+    while (true) {
+      while (poses_.take(pose_msg_))
+        if (pose_msg_.mover_id() == mover_id_) {
+          mf::translate::pose_input(pose_msg_, in);
+          pose_ns = pose_msg_.stamp().measured_ns();
+          // When fusion handed it to DDS, on this loop's clock (the hosts of one floor share their wall clock).
+          due_ns = mf::dds::monotonic_ns() - (mf::dds::wall_ns() - pose_msg_.stamp().published_ns());
+          have_pose_ = true;
+        }
+      if (in.frame != frame_before) {
+        // A frame that came early (a late one's successor, Fig. 4.3) waits for the cycle's spacing.
+        if (clock.earliest_ns() > mf::dds::monotonic_ns()) {
+          const timespec until{static_cast<time_t>(clock.earliest_ns() / 1'000'000'000),
+                               static_cast<long>(clock.earliest_ns() % 1'000'000'000)};
+          clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+        }
+        return true;
+      }
+      const int64_t left = clock.latest_ns() - mf::dds::monotonic_ns();
+      if (left <= 0 || !poses_.wait_for_data(std::chrono::nanoseconds(left))) return false;
+    }
+  }
+
+  void take_inputs(mc::ControllerInputs& in) {
+    while (references_.take(reference_msg_))
+      if (reference_msg_.mover_id() == mover_id_) {
+        mf::translate::reference_input(reference_msg_, in);
+        have_reference_ = true;
+      }
+    while (feedback_.take(feedback_msg_)) {
+      const int id = feedback_msg_.section_id();
+      const int slot = id < static_cast<int>(slot_of_.size()) ? slot_of_[id] : -1;
+      if (slot < 0) continue;
+      core_.set_section_report(id, mf::translate::section_report(feedback_msg_));
+      seen_[slot] = true;
+      bool all_on = feedback_msg_.drive_count() >= sections_[slot].drives;
+      for (int d = 0; d < sections_[slot].drives && all_on; ++d)
+        all_on = feedback_msg_.drive_state()[d] == mf::msg::DRIVE_OPERATION_ENABLED;
+      drives_on_[slot] = all_on;
+    }
+  }
+
+  void publish_targets(const mc::ControllerOutputs& out, int64_t pose_ns, mf::msg::CoilTargets& targets) {
+    const int64_t now = mf::dds::wall_ns();
+    for (int k = 0; k < out.section_count; ++k) {
+      const mc::SectionCommand& s = out.sections[k];
+      if (!s.publish) continue;
+      mf::translate::to_coil_targets(out, s, sections_[slot_of_[s.section_id]].coils, mover_id_, pose_ns, now, targets);
+      targets_.write(targets);
+    }
+  }
+
   void realtime_loop() {
-    spdlog::info("1 kHz thread: {}", mf::realtime::use_realtime_scheduling(75));
+    spdlog::info("1 kHz thread: {}",
+                 mf::realtime::ThreadPolicy::instance().enter("mf-control", mf::realtime::ThreadClass::kLoop).text());
+    mf::realtime::ThreadPolicy::prefault_stack();
     // A section the mover has left stops getting targets by design: its writer-side deadline misses are no news.
     targets_.set_deadline_events(false);
     const int64_t period_ns = static_cast<int64_t>(core_.settings().period_s * 1e9);
-    mf::realtime::PeriodicTimer timer(period_ns);
+    mf::realtime::SampleClock clock(period_ns, period_ns / 2, mf::dds::monotonic_ns());
     mc::ControllerInputs in;
-    int64_t pose_ns = 0;
+    int64_t pose_ns = 0, due_ns = 0, last_pose_mono = mf::dds::monotonic_ns();
     mf::msg::CoilTargets targets;
     mf::msg::ControllerStatus status;
     while (!rt_.stop_requested()) {
-      if (mailbox_mutex_.try_lock()) {  // never wait for the command thread
-        Request* req = mailbox_;
-        mailbox_ = nullptr;
-        if (req) apply(*req);
-        mailbox_mutex_.unlock();
-      }
-      const uint32_t frame_before = in.frame;
-      take_inputs(in, pose_ns);
-      note_pose_gap(in.frame != frame_before);
+      const bool new_frame = wait_for_pose(clock, in, pose_ns, due_ns);
       const int64_t t0 = mf::dds::monotonic_ns();
+      loop_stats_.record(clock.start(t0, new_frame, due_ns), clock.last_overran());
+      if (new_frame) {
+        loop_stats_.record_input_gap(t0 - last_pose_mono);
+        last_pose_mono = t0;
+      }
+      mailbox_.poll([this](Request& r) { return apply(r); });
+      take_inputs(in);
+      note_pose_gap(new_frame);
       const mc::ControllerOutputs& out = core_.update(in);
       const int64_t t1 = mf::dds::monotonic_ns();
-      const int64_t now = mf::dds::wall_ns();
-      for (int k = 0; k < out.section_count; ++k) {
-        const mc::SectionCommand& s = out.sections[k];
-        if (!s.publish) continue;
-        mf::translate::to_coil_targets(out, s, sections_[slot_of_[s.section_id]].coils, mover_id_, pose_ns, now, targets);
-        targets_.write(targets);
-      }
-      mf::translate::CycleTiming timing{pose_ns, static_cast<uint32_t>(t1 - t0), static_cast<uint32_t>(timer.overruns())};
-      mf::translate::to_controller_status(out, mover_id_, core_.settings().estimator_enabled, timing, now, status);
+      publish_targets(out, pose_ns, targets);
+      mf::translate::CycleTiming timing{pose_ns, static_cast<uint32_t>(t1 - t0), static_cast<uint32_t>(clock.overruns())};
+      mf::translate::to_controller_status(out, mover_id_, core_.settings().estimator_enabled, timing, mf::dds::wall_ns(),
+                                          status);
       status_.write(status);
       publish_observations(out);
-      timer.wait_next();
     }
     // Stopping: release every section it drove (0 A, enable low) rather than leave them to their fail-safe.
     core_.disable_control();
     for (int i = 0; i < 4; ++i) {
-      const mc::ControllerOutputs& out = core_.update(in);
-      for (int k = 0; k < out.section_count; ++k) {
-        if (!out.sections[k].publish) continue;
-        mf::translate::to_coil_targets(out, out.sections[k], sections_[slot_of_[out.sections[k].section_id]].coils,
-                                       mover_id_, pose_ns, mf::dds::wall_ns(), targets);
-        targets_.write(targets);
-      }
-      timer.wait_next();
+      publish_targets(core_.update(in), pose_ns, targets);
+      std::this_thread::sleep_for(std::chrono::nanoseconds(period_ns));
     }
   }
 
@@ -288,12 +335,35 @@ class ControllerService {
     state_ = static_cast<int>(out.state);
     pose_and_reference_ = have_pose_ && have_reference_;
     levitating_ = mc::steady_levitation(out);
+    bool news = false;
     if (out.shutoff_now) {
       shutoff_reason_ = static_cast<int>(out.shutoff);
       shutoff_section_ = out.shutoff_section;
       shutoff_value_ = out.shutoff_value;
       shutoff_pending_ = true;
+      news = true;
     }
+    // Levitating, for mf/controller/state: active and steady once since it went active, so that the tracking error
+    // of a fast motion does not make it flap.
+    lifted_ = out.state == mc::ControllerState::kActive && (lifted_ || levitating_);
+    const auto view = mf::translate::controller_state_view(out, lifted_);
+    if (!(view == loop_view_)) {
+      loop_view_ = view;
+      view_.store(mf::translate::pack(view));
+      news = true;
+    }
+    if (news) news_.post();
+  }
+
+  // mf/controller/state when it changed (main thread).
+  void publish_state() {
+    const auto view = mf::translate::unpack(view_.load());
+    if (published_view_ && *published_view_ == view) return;
+    published_view_ = view;
+    mf::msg::ControllerState msg;
+    const int64_t now = mf::dds::wall_ns();
+    mf::translate::to_controller_state(view, mover_id_, now, now, msg);
+    state_writer_.write(msg);
   }
 
   // ---- off the 1 kHz thread ------------------------------------------------------------------------------------
@@ -387,17 +457,25 @@ class ControllerService {
   mc::Controller core_;
   std::vector<SectionInfo> sections_;
   std::vector<int> slot_of_;
+  // The sections' reports only (a state change, or every 10 ms): not their 1 kHz currents, which are the plant's.
+  const mf::dds::ContentFilter report_filter_ = mf::dds::section_report_filter(mf::dds::kCoilFeedbackTopic);
   mf::dds::Reader<mf::msg::MoverPosePubSubType> poses_;
   mf::dds::Reader<mf::msg::ReferencePubSubType> references_;
   mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback_;
   mf::dds::Writer<mf::msg::CoilTargetsPubSubType> targets_;
   mf::dds::Writer<mf::msg::ControllerStatusPubSubType> status_;
+  mf::dds::Writer<mf::msg::ControllerStatePubSubType> state_writer_;
+  mf::realtime::LoopStats& loop_stats_;
   mf::msg::MoverPose pose_msg_;
   mf::msg::Reference reference_msg_;
   mf::msg::CoilFeedback feedback_msg_;
   bool have_pose_ = false, have_reference_ = false;
-  std::mutex mailbox_mutex_;
-  Request* mailbox_ = nullptr;
+  mf::realtime::Mailbox<Request, std::string> mailbox_;
+  mf::realtime::Wakeup news_;
+  mf::translate::ControllerStateView loop_view_;               // 1 kHz thread
+  bool lifted_ = false;                                        // 1 kHz thread
+  std::atomic<uint64_t> view_{mf::translate::pack({})};                       // to the main thread, packed
+  std::optional<mf::translate::ControllerStateView> published_view_;  // main thread
   std::mutex client_mutex_;
   std::unique_ptr<mf::dds::CommandClient> client_;
   std::unique_ptr<std::atomic<bool>[]> seen_, drives_on_;

@@ -13,7 +13,7 @@
 #include "common/dds/writer.hpp"
 #include "common/net/udp_socket.hpp"
 #include "common/sensing/laser_calibration.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/sensing.hpp"
 #include "sensorPubSubTypes.h"
@@ -38,7 +38,9 @@ int run(mf::service::Runtime& rt, int port_override) {
   std::map<int, mf::dds::DropCount> drops;
   mf::sensing::LaserDatagram frame;
   mf::msg::LaserFrame msg;
-  spdlog::info("sensor thread: {}", mf::realtime::use_realtime_scheduling(80));
+  spdlog::info("sensor thread: {}",
+               mf::realtime::ThreadPolicy::instance().enter("mf-laser", mf::realtime::ThreadClass::kLoop).text());
+  mf::realtime::ThreadPolicy::prefault_stack();
   while (!rt.stop_requested()) {
     const long n = socket.receive(buffer.data(), buffer.size(), 100);
     if (n <= 0) continue;

@@ -1,6 +1,8 @@
 // magfloor-launch (./magfloor up): starts every service of an installation as local processes on this machine,
 // prints where to look, and stops them all in reverse order on Ctrl-C or SIGTERM. If any service dies, the
-// others are stopped too: a floor with a missing process is not left running.
+// others are stopped too: a floor with a missing process is not left running. The services die with it, SIGKILL
+// included (they ask the kernel for SIGTERM when it goes, common/service/runtime.cpp). It refuses a domain another
+// launcher of this host runs, and removes what crashed Fast DDS processes left in /dev/shm before it starts.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,8 +16,10 @@
 #include <fmt/format.h>
 
 #include "common/config/loader.hpp"
+#include "common/launch/domain_lock.hpp"
 #include "common/launch/launch_plan.hpp"
 #include "common/launch/spawn.hpp"
+#include "common/launch/stale_shm.hpp"
 
 namespace {
 
@@ -65,6 +69,21 @@ int main(int argc, char** argv) {
   }
   const uint32_t domain_id = domain.value_or(inst.network().domain_id());
   const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level});
+  auto lock = mf::launch::DomainLock::acquire(domain_id, {getpid(), inst.name(), config_file});
+  if (!lock) {
+    const auto owner = mf::launch::DomainLock::owner(domain_id);
+    std::fprintf(stderr,
+                 "magfloor up: DDS domain %u is in use on this host by installation %s (magfloor up, pid %d, %s); "
+                 "stop it first (Ctrl-C in its terminal, or kill %d) or choose another --domain\n",
+                 domain_id, owner ? owner->installation.c_str() : "?", owner ? owner->pid : 0,
+                 owner ? owner->config_file.c_str() : "?", owner ? owner->pid : 0);
+    return 2;
+  }
+  if (const auto cleaned = mf::launch::clean_stale_shared_memory(); cleaned.ports_removed + cleaned.segments_removed > 0)
+    std::printf("removed %d shared-memory ports and %d segments that crashed DDS processes left in /dev/shm\n",
+                cleaned.ports_removed, cleaned.segments_removed);
+  // The services die with this process (PR_SET_PDEATHSIG, common/service/runtime.cpp).
+  setenv("MAGFLOOR_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
 
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);

@@ -1,13 +1,13 @@
 // planner: one process per mover. Publishes mf/reference at the planner rate from the common/planner core,
 // answers goal / shape / play / record / learn / stop commands, and publishes its state on mf/planner/state.
-// The 1 kHz thread never blocks: commands reach it through a mailbox it polls with try_lock, file I/O happens on
-// the command and I/O threads.
+// Motion is refused while the mover does not levitate (mf/controller/state says why), and a run stops when the
+// controller shuts off. The 1 kHz thread never blocks: commands reach it through a mailbox it polls without
+// waiting (common/realtime/mailbox.hpp), file I/O and the ILC's FFT run on the command and I/O threads.
 #include <pthread.h>
 #include <time.h>
 
 #include <atomic>
 #include <condition_variable>
-#include <future>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -21,10 +21,13 @@
 #include "common/config/parameters.hpp"
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
+#include "common/realtime/mailbox.hpp"
 #include "common/realtime/periodic_timer.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/service/runtime.hpp"
+#include "common/translate/controller.hpp"
 #include "common/translate/planner.hpp"
+#include "controllerPubSubTypes.h"
 #include "posePubSubTypes.h"
 #include "referencePubSubTypes.h"
 
@@ -44,7 +47,6 @@ struct Request {
   mp::Trajectory buffer;                // the trajectory to play, or the reserved record buffer
   std::vector<mp::Vector6> measured;    // measurement storage for a played trajectory
   int iterations = 0;
-  std::promise<mp::Verdict> verdict;
 };
 
 // Between the 1 kHz thread and the I/O thread (guarded by io_mutex_, which the 1 kHz thread only try_locks).
@@ -69,7 +71,18 @@ class PlannerService {
         installation_(rt.installation()),
         reference_(rt.participant(), mf::dds::kReferenceTopic, &rt.events()),
         state_(rt.participant(), mf::dds::kPlannerStateTopic, &rt.events()),
-        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()) {
+        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()),
+        controller_state_(rt.participant(), mf::dds::kControllerStateTopic, &rt.events()),
+        loop_stats_(rt.loop_stats("reference", 1.0 / rt.installation().planner().rate_hz())) {
+    // The controller's state, kept by the receive thread for the command and the 1 kHz threads.
+    controller_state_.on_data([this] {
+      mf::msg::ControllerState m;
+      while (controller_state_.take(m))
+        if (m.mover_id() == mover_id_) {
+          controller_view_.store(mf::translate::pack(mf::translate::from_controller_state(m)));
+          controller_seen_ = true;
+        }
+    });
     auto config = mp::planner_config(rt.installation());
     config.inline_ilc = false;  // the ILC update runs on the I/O thread, not the 1 kHz one
     ilc_ = config.ilc;
@@ -158,20 +171,15 @@ class PlannerService {
       default:
         return {false, "the planner does not handle this command"};
     }
-    auto verdict = req->verdict.get_future();
-    {
-      std::lock_guard lock(mailbox_mutex_);
-      mailbox_ = req.get();
+    const bool motion = req->kind == Request::kGoal || req->kind == Request::kShape || req->kind == Request::kPlay;
+    mp::Verdict v;
+    if (const std::string why = motion ? not_levitating() : ""; !why.empty()) {
+      v = {false, why};
+    } else if (const auto answer = mailbox_.ask(*req, std::chrono::seconds(1))) {
+      v = *answer;
+    } else {
+      return {false, "the planner's 1 kHz loop did not take the command within 1 s"};
     }
-    if (verdict.wait_for(std::chrono::seconds(1)) != std::future_status::ready) {
-      std::lock_guard lock(mailbox_mutex_);
-      if (mailbox_ == req.get()) {
-        mailbox_ = nullptr;
-        return {false, "the planner's 1 kHz loop did not take the command"};
-      }
-      verdict.wait();  // taken just now: it is being applied
-    }
-    const mp::Verdict v = verdict.get();
     if (v.accepted && !out_file.empty()) {
       std::lock_guard lock(io_mutex_);
       output_file_ = out_file;
@@ -187,7 +195,14 @@ class PlannerService {
     return {v.accepted, v.reason};
   }
 
-  void apply(Request& r) {
+  // Why motion cannot start now ("" when it can): the mover must levitate (mf/controller/state).
+  std::string not_levitating() const {
+    if (!controller_seen_.load()) return "no controller state on DDS: is this mover's controller running?";
+    return mf::translate::not_levitating_reason(mf::translate::unpack(controller_view_.load()));
+  }
+
+  // On the 1 kHz thread, between two steps.
+  mp::Verdict apply(Request& r) {
     mp::Verdict v{true, "stopping"};
     switch (r.kind) {
       case Request::kGoal: v = core_.goal(r.goal.target, r.goal.mask); break;
@@ -199,11 +214,13 @@ class PlannerService {
         v = {true, "applied"};
         break;
     }
-    r.verdict.set_value(v);
+    return v;
   }
 
   void realtime_loop() {
-    spdlog::info("1 kHz thread: {}", mf::realtime::use_realtime_scheduling(70));
+    spdlog::info("1 kHz thread: {}",
+                 mf::realtime::ThreadPolicy::instance().enter("mf-planner", mf::realtime::ThreadClass::kLoop).text());
+    mf::realtime::ThreadPolicy::prefault_stack();
     const int64_t period_ns = static_cast<int64_t>(core_.config().step_s * 1e9);
     mf::realtime::PeriodicTimer timer(period_ns);
     mf::msg::Reference msg;
@@ -214,13 +231,18 @@ class PlannerService {
     mp::Mode last_mode = core_.mode();
     uint32_t last_run = 0;
     int last_iteration = 0;
+    bool was_levitating = false;
     while (!rt_.stop_requested()) {
-      if (mailbox_mutex_.try_lock()) {  // never wait for the command thread
-        Request* req = mailbox_;
-        mailbox_ = nullptr;
-        if (req) apply(*req);
-        mailbox_mutex_.unlock();
+      mailbox_.poll([this](Request& r) { return apply(r); });
+      // A run ends when the controller shuts off under it: the reference comes to rest where it is.
+      const auto controller = mf::translate::unpack(controller_view_.load());
+      const bool levitating = controller.levitating;
+      if (was_levitating && !levitating && core_.mode() != mp::Mode::kIdle) {
+        core_.stop();
+        stopped_by_controller_ = true;
+        io_cv_.notify_one();
       }
+      was_levitating = levitating;
       const int64_t now = mf::dds::wall_ns();
       while (poses_.take(pose)) {
         if (pose.mover_id() != mover_id_) continue;
@@ -229,6 +251,9 @@ class PlannerService {
         if (in.pose_valid) last_pose_ns = now;
       }
       in.pose_valid = now - last_pose_ns < mp::kPoseFreshNs;
+      // Not under control (idle, drives only, shut off): the reference waits where the mover rests. Lifting off, it
+      // holds still, so that the controller has a place to lift to.
+      in.follow_resting_mover = controller_seen_ && controller.state != mf::control::ControllerState::kActive;
       const auto& out = core_.update(in);
       mf::translate::to_reference(out, now, msg);
       reference_.write(msg);
@@ -241,6 +266,7 @@ class PlannerService {
         io_cv_.notify_one();
       }
       timer.wait_next();
+      loop_stats_.record(timer.lateness_ns(), timer.lateness_ns() >= period_ns);
     }
   }
 
@@ -278,6 +304,14 @@ class PlannerService {
         x.update_summary = mp::ilc_update(x.run, x.measured, ilc_);
         x.learning_run_out = false;
         x.learning_run_back = true;
+      }
+      if (stopped_by_controller_.exchange(false)) {
+        mf::dds::EventRecord ev;
+        ev.severity = mf::dds::EventSeverity::kWarning;
+        ev.kind = mf::dds::EventKind::kModeChange;
+        ev.mover_id = mover_id_;
+        ev.text = "planner stopped its run: " + not_levitating();
+        rt_.events().post(ev);
       }
       if (x.abort) {
         mf::dds::EventRecord ev;
@@ -330,8 +364,11 @@ class PlannerService {
   mf::dds::Reader<mf::msg::MoverPosePubSubType> poses_;
   mp::IlcSettings ilc_;
   double step_s_ = 0.001;
-  std::mutex mailbox_mutex_;
-  Request* mailbox_ = nullptr;
+  std::atomic<uint64_t> controller_view_{mf::translate::pack({})};  // before its reader, which fills it
+  std::atomic<bool> controller_seen_{false}, stopped_by_controller_{false};
+  mf::dds::Reader<mf::msg::ControllerStatePubSubType> controller_state_;
+  mf::realtime::LoopStats& loop_stats_;
+  mf::realtime::Mailbox<Request, mp::Verdict> mailbox_;
   std::mutex io_mutex_;
   std::condition_variable io_cv_;
   Exchange exchange_;

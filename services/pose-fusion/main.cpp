@@ -10,13 +10,18 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/sensing/fusion_config.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/sensing.hpp"
 #include "posePubSubTypes.h"
 #include "sensorPubSubTypes.h"
 
 namespace {
+
+double stats_period_s(const mf::config::Installation& inst) {
+  return inst.sensors().has_camera() ? 1.0 / inst.sensors().camera().frame_rate_hz()
+                                     : 1.0 / inst.sensors().laser().frame_rate_hz();
+}
 
 int run(mf::service::Runtime& rt) {
   const auto& inst = rt.installation();
@@ -30,6 +35,7 @@ int run(mf::service::Runtime& rt) {
   if (inst.sensors().has_camera()) camera.emplace(rt.participant(), mf::dds::kCameraTopic, &rt.events());
   if (inst.sensors().has_laser()) laser.emplace(rt.participant(), mf::dds::kLaserTopic, &rt.events());
   mf::dds::Writer<mf::msg::MoverPosePubSubType> poses(rt.participant(), mf::dds::kPoseTopic, &rt.events());
+  auto& stats = rt.loop_stats("sensor", stats_period_s(inst));
   rt.set_state(mf::service::Lifecycle::kActive,
                fmt::format("mover {} from {}{}", mover, camera ? "camera " : "", laser ? "laser" : ""));
   mf::msg::CameraFrame c;
@@ -39,18 +45,33 @@ int run(mf::service::Runtime& rt) {
   uint64_t unsolved = 0;
   double h[8];
   bool valid[8];
-  spdlog::info("sensor thread: {}", mf::realtime::use_realtime_scheduling(78));
+  spdlog::info("sensor thread: {}",
+               mf::realtime::ThreadPolicy::instance().enter("mf-fusion", mf::realtime::ThreadClass::kLoop).text());
+  mf::realtime::ThreadPolicy::prefault_stack();
+  const auto period_ns = static_cast<int64_t>(stats_period_s(inst) * 1e9);
+  int64_t last_frame_ns = mf::dds::monotonic_ns();
+  // How late a frame is handled: from its writer's hand-over to now (the hosts of one floor share their clock).
+  auto handled = [&](int64_t published_ns) {
+    const int64_t late = mf::dds::wall_ns() - published_ns;
+    stats.record(late, late >= period_ns);
+    const int64_t now = mf::dds::monotonic_ns();
+    stats.record_input_gap(now - last_frame_ns);
+    last_frame_ns = now;
+  };
   while (!rt.stop_requested()) {
     // Wake on the stream (the laser's alone when there is no camera), or after 2 ms to notice staleness.
     if (camera) camera->wait_for_data(std::chrono::milliseconds(2));
     else laser->wait_for_data(std::chrono::milliseconds(2));
     if (camera)
       while (camera->take(c))
-        if (c.mover_id() == mover)
+        if (c.mover_id() == mover) {
+          handled(c.stamp().published_ns());
           fusion.camera(c.frame_number(), c.stamp().measured_ns(), c.valid(), mf::translate::pose6(c.pose_in_global()));
+        }
     if (laser) {
       while (laser->take(l)) {
         if (l.mover_id() != mover) continue;
+        if (!camera) handled(l.stamp().published_ns());
         for (int k = 0; k < 8; ++k) {
           h[k] = l.displacement_m()[k];
           valid[k] = l.head_valid()[k];

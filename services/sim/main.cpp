@@ -1,7 +1,12 @@
 // sim: the plant simulator in real time (issue 4). The common/plant cores stepped at the installation's rate
-// (10 kHz) against CLOCK_MONOTONIC, in 1 ms batches: currents from mf/coil_feedback (what the amplifiers
-// measured), the ground-truth magnetics, contact and eddy drag; the Vicon object stream and the laser frames out
-// over UDP in their real formats; the true pose on mf/sim/truth at 1 kHz; faults injected on command.
+// (10 kHz) against CLOCK_MONOTONIC: currents from mf/coil_feedback (what the amplifiers measured), the
+// ground-truth magnetics, contact and eddy drag; the Vicon object stream and the laser frames out over UDP in
+// their real formats; the true pose on mf/sim/truth at 1 kHz; faults injected on command. The plant thread sleeps
+// until the next thing is due (a sensor frame's delivery, the truth) and then steps the plant up to that moment:
+// a frame leaves within one plant step of its time, and the thread wakes about once a millisecond.
+#include <time.h>
+
+#include <algorithm>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -19,8 +24,9 @@
 #include "common/plant/from_config.hpp"
 #include "common/plant/laser_model.hpp"
 #include "common/plant/sim_fault.hpp"
+#include "common/realtime/loop_stats.hpp"
 #include "common/realtime/periodic_timer.hpp"
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/sensing/laser_codec.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/sim.hpp"
@@ -36,7 +42,8 @@ class SimService {
         models_(std::move(models)),
         plant_(mf::plant::make_plant(inst_, *models_, inst_.simulation().seed())),
         feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()),
-        truth_(rt.participant(), mf::dds::kSimTruthTopic, &rt.events()) {
+        truth_(rt.participant(), mf::dds::kSimTruthTopic, &rt.events()),
+        loop_stats_(rt.loop_stats("plant", 0.001)) {
     const auto& sensors = inst_.sensors();
     if (sensors.has_camera()) {
       camera_.emplace(mf::plant::camera_model_settings(inst_));
@@ -109,18 +116,25 @@ class SimService {
     }
   }
 
+  // When (simulated seconds) the plant thread must next be awake: the next sensor frame's delivery or the truth.
+  double next_due_s(double next_truth_s) const {
+    double due = next_truth_s;
+    if (camera_) due = std::min(due, camera_->next_delivery_s());
+    if (laser_) due = std::min(due, laser_->next_delivery_s());
+    return due;
+  }
+
   void realtime_loop() {
-    spdlog::info("plant thread: {}", mf::realtime::use_realtime_scheduling(85));
-    // A quarter-millisecond tick: sensor frames leave within 0.25 ms of when they are due (a 1 ms tick would batch
-    // them onto the controller's own period). Behind by more than 5 ms: let simulated time slip rather than spiral.
-    constexpr int64_t kTickNs = 250'000;
-    constexpr int kTicksPerTruth = 4;
-    const int max_steps_per_tick = static_cast<int>(0.005 / plant_->settings().step_s);
-    mf::realtime::PeriodicTimer timer(kTickNs);
+    spdlog::info("plant thread: {}",
+                 mf::realtime::ThreadPolicy::instance().enter("mf-plant", mf::realtime::ThreadClass::kLoop).text());
+    mf::realtime::ThreadPolicy::prefault_stack();
+    // Behind by more than 5 ms (the host stalled): let simulated time slip rather than spiral.
+    constexpr double kTruthPeriodS = 0.001;
+    const int max_steps_per_wake = static_cast<int>(0.005 / plant_->settings().step_s);
     const int64_t start = mf::dds::monotonic_ns();
     const double dt = plant_->settings().step_s;
-    double slipped_s = 0;
-    uint64_t tick = 0;
+    double slipped_s = 0, next_truth_s = 0;
+    uint64_t overruns = 0;
     mf::msg::CoilFeedback fb;
     mf::msg::SimTruth truth;
     const uint16_t mover = static_cast<uint16_t>(inst_.movers(0).id());
@@ -130,24 +144,36 @@ class SimService {
         pending_.reset();
         fault_mutex_.unlock();
       }
-      while (tick % kTicksPerTruth == 0 && feedback_.take(fb)) plant_->set_section_currents(fb.section_id(), fb.measured_current_a().data(), fb.coil_count());
+      while (feedback_.take(fb)) plant_->set_section_currents(fb.section_id(), fb.measured_current_a().data(), fb.coil_count());
       const double target = static_cast<double>(mf::dds::monotonic_ns() - start) * 1e-9 - slipped_s;
       int steps = 0;
       while (plant_->truth().time_s + 0.5 * dt < target) {
-        if (++steps > max_steps_per_tick) {
+        if (++steps > max_steps_per_wake) {
           slipped_s += target - plant_->truth().time_s;
           break;
         }
         plant_->step();
         emit_sensors(plant_->truth().time_s);
       }
-      if (++tick % kTicksPerTruth == 0) {
+      // The truth rides on the sensor frames' wake-ups, once a millisecond at most.
+      if (plant_->truth().time_s >= next_truth_s - 0.1 * kTruthPeriodS) {
         mf::translate::to_sim_truth(plant_->truth(), mover, mf::dds::wall_ns(), truth);
         truth_.write(truth);
+        next_truth_s = plant_->truth().time_s + kTruthPeriodS;
       }
-      timer.wait_next();
+      // Sleep until the next thing is due, on the same clock the steps follow (plus what slipped), rounded up to the
+      // host's grid: the plant wakes with the fieldbus, and a frame leaves at most half a millisecond late (its
+      // measurement time is exact).
+      const int64_t wake_ns = mf::realtime::next_grid_point(start + static_cast<int64_t>((next_due_s(next_truth_s) + slipped_s) * 1e9));
+      const timespec until{static_cast<time_t>(wake_ns / 1'000'000'000), static_cast<long>(wake_ns % 1'000'000'000)};
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+      const int64_t late = mf::dds::monotonic_ns() - wake_ns;
+      const bool overran = late >= 1'000'000;
+      overruns += overran;
+      loop_stats_.record(late, overran);
     }
-    spdlog::info("sim: {:.1f} s simulated, {:.3f} s slipped, {} overruns", plant_->truth().time_s, slipped_s, timer.overruns());
+    spdlog::info("sim: {:.1f} s simulated, {:.3f} s slipped, {} wake-ups a millisecond or more late",
+                 plant_->truth().time_s, slipped_s, overruns);
   }
 
   mf::service::Runtime& rt_;
@@ -159,6 +185,7 @@ class SimService {
   std::optional<mf::net::UdpSocket> camera_socket_, laser_socket_;
   mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback_;
   mf::dds::Writer<mf::msg::SimTruthPubSubType> truth_;
+  mf::realtime::LoopStats& loop_stats_;
   mf::sensing::ViconFrame vicon_;
   std::array<uint8_t, 1024> datagram_{};
   std::mutex fault_mutex_;

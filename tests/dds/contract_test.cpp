@@ -110,7 +110,7 @@ TEST_F(ContractTest, DeadWriterIsADeadlineMissAndAnEventWithinThreePeriods) {
     }
   }
   ASSERT_TRUE(seen) << "no deadline event after the writer died";
-  const auto deadline = 5ms;  // mf.coil_targets.reader in deploy/qos/magfloor_qos.xml
+  const auto deadline = 5ms;  // mf/coil_targets in deploy/topics.textproto
   EXPECT_LE(latency, 3 * deadline) << "event came "
                                    << std::chrono::duration_cast<std::chrono::microseconds>(latency).count() << " us after the kill";
   watcher.signal(SIGTERM);

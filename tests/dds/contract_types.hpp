@@ -25,18 +25,20 @@ void for_each_topic(F&& f) {
   f.template operator()<CoilTargetsPubSubType>(d::kCoilTargetsTopic);
   f.template operator()<CoilFeedbackPubSubType>(d::kCoilFeedbackTopic);
   f.template operator()<ControllerStatusPubSubType>(d::kControllerStatusTopic);
+  f.template operator()<ControllerStatePubSubType>(d::kControllerStateTopic);
   f.template operator()<CommandPubSubType>(d::kCommandTopic);
   f.template operator()<CommandReplyPubSubType>(d::kCommandReplyTopic);
   f.template operator()<ConfigUpdatePubSubType>(d::kConfigTopic);
   f.template operator()<EventPubSubType>(d::kEventsTopic);
   f.template operator()<ServiceStatePubSubType>(d::kServiceStateTopic);
+  f.template operator()<LoopReportPubSubType>(d::kLoopReportTopic);
   f.template operator()<InstallationInfoPubSubType>(d::kInstallationTopic);
 }
 
 // The topic a peer echoes a sample back on.
 inline mf::dds::TopicSpec echo_of(const mf::dds::TopicSpec& spec, std::string& storage) {
   storage = std::string(spec.name) + "/echo";
-  return {storage, spec.writer_profile, spec.reader_profile};
+  return {storage, spec.writer_profile, spec.reader_profile, spec.stream, spec.deadline_s};
 }
 
 }  // namespace mf::testing

@@ -13,7 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "common/realtime/scheduling.hpp"
+#include "common/realtime/thread_policy.hpp"
+#include "common/dds/clock.hpp"
 #include "common/dds/event_publisher.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
@@ -85,12 +86,15 @@ int run_watch_targets(mf::dds::Participant& p) {
   mf::dds::Reader<mf::msg::CoilTargetsPubSubType> reader(p, mf::dds::kCoilTargetsTopic, &events);
   mf::msg::CoilTargets sample;
   bool first = true;
+  // The stream's deadline, checked every period: a dead writer is a miss within two.
+  const auto period = std::chrono::nanoseconds(static_cast<int64_t>(mf::dds::kCoilTargetsTopic.deadline_s * 1e9));
   while (!g_stop) {
-    if (reader.wait_for_data(std::chrono::milliseconds(50)) && reader.take_latest(sample) && first) {
+    if (reader.wait_for_data(period) && reader.take_latest(sample) && first) {
       std::printf("receiving\n");
       std::fflush(stdout);
       first = false;
     }
+    reader.check_deadline(mf::dds::monotonic_ns());
   }
   std::printf("deadline misses: %llu\n", static_cast<unsigned long long>(reader.health().deadline_missed));
   std::fflush(stdout);  // before the participant's teardown, so the line is there whatever happens in it
@@ -113,9 +117,9 @@ int main(int argc, char** argv) {
   mf::dds::Participant participant(options);
   if (mode == "echo") return run_echo(participant);
   if (mode == "publish-targets") {
-    // It stands in for the controller: scheduled like one (services raise their threads the same way).
-    mf::realtime::raise_threads_except({}, 40);
-    mf::realtime::use_realtime_scheduling(75);
+    // It stands in for the controller: scheduled like one (common/realtime/thread_policy.hpp).
+    mf::realtime::ThreadPolicy::instance().settle_unplaced();
+    mf::realtime::ThreadPolicy::instance().enter("peer-targets", mf::realtime::ThreadClass::kLoop);
     return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);
   }
   if (mode == "watch-targets") return run_watch_targets(participant);

@@ -60,6 +60,10 @@ inline void fill(mf::msg::ControllerStatus& s, int k) {
   s.active_coils(36); s.saturated_coils(3); s.coil_power_w(250.5f); s.cycle_time_ns(12345); s.overruns(2);
   s.estimator_enabled(true);
 }
+inline void fill(mf::msg::ControllerState& s, int k) {
+  s.mover_id(6); fill(s.stamp(), k); s.state(mf::msg::CONTROLLER_SHUT_OFF); s.shutoff_reason(mf::msg::SHUTOFF_SECTION_FAULT);
+  s.shutoff_section(static_cast<int16_t>(k)); s.levitating(false);
+}
 inline void fill(mf::msg::Command& s, int k) {
   s.request_id(1000 + k); s.sender("test/0"); s.target_service("controller"); s.mover_id(0); s.section_id(-1);
   s.kind(mf::msg::CMD_GOAL); s.values()[0] = 0.01; s.values()[5] = 3.14; s.axis_mask()[0] = true;
@@ -80,6 +84,11 @@ inline void fill(mf::msg::Event& s, int k) {
 inline void fill(mf::msg::ServiceState& s, int k) {
   s.instance("amplifier/3"); s.service("amplifier"); s.state(mf::msg::LIFECYCLE_ACTIVE); s.installation("magfloor-camera");
   s.host("rack3"); s.pid(4242 + k); fill(s.stamp(), k); s.detail("96 coils, 48 drives");
+}
+inline void fill(mf::msg::LoopReport& s, int k) {
+  s.instance("controller/0"); s.loop("cycle"); fill(s.stamp(), k); s.period_s(0.001); s.cycles(1000 + k); s.overruns(2);
+  s.lateness_p50_us(42.f); s.lateness_p99_us(180.f); s.lateness_max_us(2500.f); s.window_p50_us(40.f);
+  s.window_p99_us(170.f); s.longest_input_gap_ms(3.f); s.rss_kb(30000 + k);
 }
 inline void fill(mf::msg::InstallationInfo& s, int k) {
   s.name("magfloor-camera"); s.description("768 coils"); s.domain_id(7); s.section_count(8); s.coil_count(768);

@@ -44,6 +44,8 @@ TEST(TopicTable, ListsExactlyTheTopicsTheCodeUses) {
     ASSERT_NE(it, table.topic().end()) << spec.name << " is not in deploy/topics.textproto";
     EXPECT_EQ(it->writer_profile(), spec.writer_profile);
     EXPECT_EQ(it->reader_profile(), spec.reader_profile);
+    EXPECT_EQ(it->stream(), spec.stream) << spec.name;
+    EXPECT_DOUBLE_EQ(it->deadline_s(), spec.deadline_s) << spec.name;
   }
   EXPECT_EQ(listed, used);
 }
@@ -63,6 +65,14 @@ TEST(TopicTable, EveryProfileIsInTheQosFile) {
     // A reader may not ask for a tighter deadline than its writer offers, or it would never match.
     EXPECT_GE(rq.deadline().period.to_ns(), wq.deadline().period.to_ns()) << t.name();
     EXPECT_EQ(wq.publish_mode().kind, eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE) << t.name();
+    if (t.stream()) {
+      // A stream: best effort, the newest sample only, and no DDS deadline (its timer would wake Fast DDS's event
+      // thread for every sample; the consumer counts the table's deadline instead).
+      EXPECT_EQ(wq.reliability().kind, eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS) << t.name();
+      EXPECT_EQ(rq.history().depth, 1) << t.name();
+      EXPECT_EQ(wq.deadline().period, eprosima::fastrtps::c_TimeInfinite) << t.name();
+      EXPECT_EQ(rq.deadline().period, eprosima::fastrtps::c_TimeInfinite) << t.name();
+    }
   }
 }
 

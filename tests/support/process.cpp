@@ -1,6 +1,7 @@
 #include "tests/support/process.hpp"
 
 #include "common/launch/spawn.hpp"
+#include "common/launch/stale_shm.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -72,11 +73,7 @@ unsigned test_domain_id() {
   return 100 + static_cast<unsigned>(getpid()) % 100;
 }
 
-void clean_dds_shared_memory() {
-  // fastdds-tools' own cleaner removes only segments whose owners are gone.
-  const int rc = std::system("fastdds shm clean >/dev/null 2>&1");
-  (void)rc;
-}
+void clean_dds_shared_memory() { mf::launch::clean_stale_shared_memory(); }
 
 std::string bin_path(const std::string& name) { return std::string(MAGFLOOR_BIN_DIR) + "/" + name; }
 std::string test_bin_path(const std::string& name) { return std::string(MAGFLOOR_TEST_BIN_DIR) + "/" + name; }

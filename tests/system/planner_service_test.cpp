@@ -13,6 +13,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/planner/trajectory.hpp"
+#include "controllerPubSubTypes.h"
 #include "posePubSubTypes.h"
 #include "referencePubSubTypes.h"
 #include "tests/support/ctl.hpp"
@@ -35,7 +36,19 @@ class PlannerService : public ::testing::Test {
     o.name = "test/planner";
     participant_ = std::make_unique<mf::dds::Participant>(o);
     references_ = std::make_unique<mf::dds::Reader<mf::msg::ReferencePubSubType>>(*participant_, mf::dds::kReferenceTopic);
+    // A stand-in controller, its mover levitating: the planner moves only a levitating mover.
+    controller_ = std::make_unique<mf::dds::Writer<mf::msg::ControllerStatePubSubType>>(*participant_, mf::dds::kControllerStateTopic);
+    set_controller(mf::msg::CONTROLLER_ACTIVE, mf::msg::SHUTOFF_NONE, true);
     ASSERT_TRUE(next_reference(10s)) << planner_->output();
+  }
+  void set_controller(uint8_t state, uint8_t shutoff, bool levitating) {
+    mf::msg::ControllerState c;
+    c.mover_id(0);
+    c.state(state);
+    c.shutoff_reason(shutoff);
+    c.shutoff_section(-1);
+    c.levitating(levitating);
+    controller_->write(c);
   }
   void TearDown() override {
     stop_poses_ = true;
@@ -44,6 +57,7 @@ class PlannerService : public ::testing::Test {
     const int status = planner_->wait(10s);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << planner_->output();
     references_.reset();
+    controller_.reset();
     participant_.reset();
     clean_dds_shared_memory();
   }
@@ -89,6 +103,7 @@ class PlannerService : public ::testing::Test {
   std::unique_ptr<Process> planner_;
   std::unique_ptr<mf::dds::Participant> participant_;
   std::unique_ptr<mf::dds::Reader<mf::msg::ReferencePubSubType>> references_;
+  std::unique_ptr<mf::dds::Writer<mf::msg::ControllerStatePubSubType>> controller_;
   mf::msg::Reference last_;
   std::thread pose_thread_;
   std::atomic<bool> stop_poses_{false};
@@ -117,6 +132,25 @@ TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
   const auto no_unit = ctl({"goal", "x=20"});
   EXPECT_EQ(no_unit.exit_code, 2);
   EXPECT_NE(no_unit.output.find("give a unit"), std::string::npos);
+}
+
+TEST_F(PlannerService, RefusesMotionWhileTheMoverDoesNotLevitateAndStopsARunWhenItShutsOff) {
+  set_controller(mf::msg::CONTROLLER_SHUT_OFF, mf::msg::SHUTOFF_POSE_STALE, false);
+  std::this_thread::sleep_for(200ms);
+  const auto refused = ctl({"goal", "x=10mm"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_NE(refused.output.find("not levitating: its controller shut off (pose not updated"), std::string::npos)
+      << refused.output;
+  EXPECT_NE(refused.output.find("ctl reset, then ctl enable"), std::string::npos) << refused.output;
+  set_controller(mf::msg::CONTROLLER_ACTIVE, mf::msg::SHUTOFF_NONE, true);
+  std::this_thread::sleep_for(200ms);
+  ASSERT_EQ(ctl({"goal", "x=100mm"}).exit_code, 0);
+  ASSERT_TRUE(until([](const auto& r) { return r.position_in_global().x_m() > 0.01; }, 3s));
+  set_controller(mf::msg::CONTROLLER_SHUT_OFF, mf::msg::SHUTOFF_XY_ERROR, false);  // under the run
+  std::this_thread::sleep_for(1s);
+  ASSERT_TRUE(next_reference(1s));
+  EXPECT_LT(last_.position_in_global().x_m(), 0.09) << "the run went on to its goal under a shut-off controller";
+  EXPECT_DOUBLE_EQ(last_.velocity_in_global().x(), 0.0);
 }
 
 TEST_F(PlannerService, ParametersChangeWithinTheirBoundsOnly) {

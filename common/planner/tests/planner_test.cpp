@@ -43,6 +43,31 @@ TEST_F(PlannerTest, AGoalWithinMaxStepIsAStep) {
   EXPECT_EQ(planner.mode(), Mode::kIdle);
 }
 
+TEST_F(PlannerTest, WhileTheMoverRestsAnIdleReferenceWaitsWhereItIsAndAGoalIsNotDisturbed) {
+  PlannerInputs in;
+  in.pose_valid = true;
+  in.follow_resting_mover = true;
+  in.measured << 0.031, -0.017, 0.0021, 0.002, -0.001, 6.5;  // lying on the sheet, tilted, turned once and more
+  const auto& out = planner.update(in);
+  EXPECT_DOUBLE_EQ(out.position[kX], 0.031);
+  EXPECT_DOUBLE_EQ(out.position[kY], -0.017);
+  EXPECT_DOUBLE_EQ(out.position[kGamma], 6.5);
+  EXPECT_DOUBLE_EQ(out.position[kZ], 0.006);  // lifted to the levitation height, not where it lies
+  EXPECT_DOUBLE_EQ(out.position[kAlpha], 0);
+  // Levitating again: the reference stays put; a goal ramps from there and the measurement does not move it.
+  in.follow_resting_mover = false;
+  in.measured[kX] = 0.05;
+  EXPECT_DOUBLE_EQ(planner.update(in).position[kX], 0.031);
+  Vector6 g = planner.output().position;
+  g[kX] = 0.06;
+  ASSERT_TRUE(planner.goal(g, only(kX)).accepted);
+  planner.update(in);
+  EXPECT_NEAR(planner.output().position[kX], 0.031, 1e-5);  // the ramp starts where the reference waited
+  in.follow_resting_mover = true;  // even so, a run is not the resting reference
+  planner.update(in);
+  EXPECT_LT(planner.output().position[kX], 0.04);
+}
+
 TEST_F(PlannerTest, ALargerGoalRampsAndArrivesExactly) {
   Vector6 g = start;
   g[kX] = 0.1;

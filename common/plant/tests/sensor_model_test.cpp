@@ -54,6 +54,27 @@ TEST(CameraModel, AOneKilohertzReaderSeesADuplicateThenASkipAtTheConfiguredRate)
   EXPECT_NEAR(rate, 0.01, 0.0015);
 }
 
+// A real-time plant sleeps until next_delivery_s(): it may wake early, never after a frame was due.
+TEST(CameraModel, TheNextDeliveryIsNeverLaterThanTheFrameThatComesNext) {
+  CameraModelSettings s;
+  s.late_frame_probability = 0.05;
+  CameraModel cam(s);
+  double t = 0, promised = cam.next_delivery_s();
+  int delivered = 0;
+  for (int k = 0; k < 20000; ++k) {
+    t += 1e-4;
+    cam.observe(t, Vector6::Zero());
+    CameraFrameOut f;
+    while (cam.deliver(t, f)) {
+      EXPECT_GE(f.delivery_time_s, promised - 1e-12) << "frame " << f.frame_number;
+      ++delivered;
+    }
+    promised = cam.next_delivery_s();
+    EXPECT_GT(promised, t);
+  }
+  EXPECT_GT(delivered, 1900);
+}
+
 TEST(CameraModel, NoiseAndDelayAreAsConfigured) {
   CameraModelSettings s;
   s.noise_sigma << 1.76e-6, 2.09e-6, 2.81e-6, 1.292e-5, 1.326e-5, 7.854e-6;  // Table 5.3, 64 coils

@@ -52,5 +52,31 @@ TEST(TranslateController, PoseAndReferenceInputs) {
   EXPECT_EQ(section_report(fb), mf::control::SectionReport::kFailsafe);
 }
 
+TEST(TranslateController, StateRoundTripsAndNamesTheShutoffOnlyWhenShutOff) {
+  mf::control::ControllerOutputs out;
+  out.state = mf::control::ControllerState::kActive;
+  out.shutoff = mf::control::Shutoff::kPoseStale;  // a stale reason from before a reset: not the state's
+  out.shutoff_section = 2;
+  auto view = controller_state_view(out, true);
+  EXPECT_EQ(view.shutoff, mf::control::Shutoff::kNone);
+  EXPECT_EQ(view.shutoff_section, -1);
+  out.state = mf::control::ControllerState::kShutOff;
+  out.shutoff = mf::control::Shutoff::kSectionFault;
+  view = controller_state_view(out, false);
+  mf::msg::ControllerState m;
+  to_controller_state(view, 3, 10, 20, m);
+  EXPECT_EQ(m.mover_id(), 3);
+  EXPECT_EQ(m.state(), mf::msg::CONTROLLER_SHUT_OFF);
+  EXPECT_EQ(m.shutoff_reason(), mf::msg::SHUTOFF_SECTION_FAULT);
+  EXPECT_EQ(m.shutoff_section(), 2);
+  EXPECT_EQ(from_controller_state(m), view);
+  EXPECT_EQ(unpack(pack(view)), view);
+  EXPECT_EQ(not_levitating_reason(view),
+            "the mover is not levitating: its controller shut off (a stator section faulted, went fail-safe or stopped "
+            "reporting, section 2); ctl reset, then ctl enable");
+  EXPECT_EQ(not_levitating_reason({mf::control::ControllerState::kActive, mf::control::Shutoff::kNone, -1, true}), "");
+  EXPECT_EQ(unpack(pack(ControllerStateView{})).shutoff_section, -1);
+}
+
 }  // namespace
 }  // namespace mf::translate

@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+#include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <thread>
+
+#include "common/realtime/thread_policy.hpp"
+
+namespace mf::realtime {
+namespace {
+
+pid_t tid() { return static_cast<pid_t>(syscall(SYS_gettid)); }
+
+TEST(CpuList, ParsesRangesAndListsAndRefusesTheRest) {
+  EXPECT_EQ(parse_cpu_list("1"), (std::vector<int>{1}));
+  EXPECT_EQ(parse_cpu_list("0,2-4"), (std::vector<int>{0, 2, 3, 4}));
+  EXPECT_EQ(parse_cpu_list("3-1"), std::vector<int>{});
+  EXPECT_EQ(parse_cpu_list("x"), std::vector<int>{});
+  EXPECT_EQ(parse_cpu_list("1,"), std::vector<int>{});
+  EXPECT_EQ(cpu_list_text({0, 2, 3, 4, 7}), "0,2-4,7");
+}
+
+// Where the host grants real time (root here, as in CI), loops get SCHED_FIFO on the real-time cores; where it
+// does not, they stay normal and say why.
+TEST(ThreadPolicy, LoopsRunRealTimeOnTheRealTimeCoresAndHelpersAnywhereAtNormalPriority) {
+  auto& policy = ThreadPolicy::instance();
+  Placement loop, helper;
+  int loop_policy = -1, inherited_policy = -1, helper_policy = -1;
+  std::thread([&] {
+    loop = policy.enter("test-loop", ThreadClass::kLoop);
+    loop_policy = sched_getscheduler(tid());
+    std::thread([&] {
+      inherited_policy = sched_getscheduler(tid());  // a thread inherits its creator's scheduling until placed
+      helper = policy.enter("test-helper", ThreadClass::kHelper);
+      helper_policy = sched_getscheduler(tid());
+    }).join();
+  }).join();
+  if (policy.realtime_permitted()) {
+    EXPECT_TRUE(loop.realtime) << loop.note;
+    EXPECT_EQ(loop.priority, kRealtimePriority);
+    EXPECT_EQ(loop_policy, SCHED_FIFO);
+    EXPECT_EQ(inherited_policy, SCHED_FIFO);
+    EXPECT_EQ(loop.cpus, cpu_list_text(policy.realtime_cpus()));
+  } else {
+    EXPECT_FALSE(loop.realtime);
+    EXPECT_NE(loop.note.find("permission"), std::string::npos) << loop.note;
+  }
+  EXPECT_FALSE(helper.realtime);
+  EXPECT_EQ(helper_policy, SCHED_OTHER);
+  EXPECT_EQ(helper.cpus, cpu_list_text(policy.all_cpus()));
+}
+
+TEST(ThreadPolicy, SettlesThreadsNobodyPlacedAsHelpersAndListsThemAll) {
+  auto& policy = ThreadPolicy::instance();
+  std::atomic<bool> stop{false};
+  std::atomic<pid_t> orphan{0};
+  std::thread maker([&] {
+    const Placement loop = policy.enter("test-maker", ThreadClass::kLoop);
+    std::thread t([&] {
+      orphan = tid();
+      while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    });
+    while (!orphan) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_EQ(sched_getscheduler(orphan), loop.realtime ? SCHED_FIFO : SCHED_OTHER);
+    EXPECT_GE(policy.settle_unplaced(), loop.realtime ? 1 : 0);
+    EXPECT_EQ(sched_getscheduler(orphan), SCHED_OTHER);
+    const std::string table = policy.table();
+    EXPECT_NE(table.find("test-maker"), std::string::npos) << table;
+    EXPECT_NE(table.find(std::to_string(orphan.load())), std::string::npos) << table;
+    stop = true;
+    t.join();
+  });
+  maker.join();
+}
+
+TEST(ThreadPolicy, LocksMemoryOnceAndSaysWhatItGot) {
+  const std::string first = ThreadPolicy::instance().lock_memory();
+  EXPECT_EQ(ThreadPolicy::instance().lock_memory(), first);
+  if (geteuid() == 0) EXPECT_EQ(first, "memory locked as touched (mlockall, MCL_ONFAULT)");
+  else EXPECT_NE(first.find("memory not locked"), std::string::npos) << first;
+}
+
+}  // namespace
+}  // namespace mf::realtime

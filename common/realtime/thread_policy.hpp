@@ -1,0 +1,91 @@
+#pragma once
+// One real-time policy for every thread of a service (DESIGN.md, "Threads, CPU and time"). Each thread is of one
+// class, and the class alone decides its scheduling and its cores:
+//   loop   - a control loop: the fieldbus cycle, the controller's cycle, the plant, a gateway's socket loop.
+//   feed   - a receive thread that hands a loop its samples: Fast DDS's thread on the process's stream port
+//            (common/dds/participant.hpp).
+//   helper - everything else: commands, discovery, DDS's other threads, logging, file I/O, the ILC's FFT. Normal
+//            scheduling on any core, so that nothing that can take long ever holds a real-time core.
+// Loops and feeds run SCHED_FIFO at one priority, kRealtimePriority, on the real-time cores: each runs its short
+// cycle to its end, in the order they were woken. A higher priority for the woken thread would preempt its waker
+// in the middle of the hand-over (Fast DDS notifies its shared-memory ports and wait-sets under their locks), and
+// each sample would cost two more context switches (measured: a relay's receive thread woke 2200 times a second for
+// 1000 samples with the feed above the loops, 1100 at one priority).
+// Real-time classes are granted where the process may (root, CAP_SYS_NICE, an rtprio limit; the systemd units and
+// the compose file grant it) and MAGFLOOR_REALTIME is not "off"; otherwise the thread stays at normal scheduling
+// and the table says why. The real-time cores are MAGFLOOR_RT_CPUS ("1", "2-3", "0,2") or else the last online
+// CPU: one core carries the loops and the feeds, whose wake-ups are then cheap (a wake-up on the same core costs a
+// few µs here, one that crosses to an idle core some 40 µs), and the rest of the host keeps the others.
+#include <sys/types.h>
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace mf::realtime {
+
+enum class ThreadClass { kLoop, kFeed, kHelper };
+
+const char* thread_class_name(ThreadClass c);  // "loop", "feed", "helper"
+
+inline constexpr int kRealtimePriority = 80;
+
+// What a thread got: for the log and the table.
+struct Placement {
+  ThreadClass thread_class = ThreadClass::kHelper;
+  bool realtime = false;  // SCHED_FIFO granted
+  int priority = 0;       // its SCHED_FIFO priority, 0 when normal
+  std::string cpus;       // its affinity, e.g. "1" or "0-1"
+  std::string note;       // why it is not what its class asks for, if it is not
+  std::string text() const;  // "loop, SCHED_FIFO 80 on CPU 1" or "loop, normal scheduling (no real-time permission)"
+};
+
+// The CPUs a list such as "1", "2-3" or "0,2-3" names; empty if the text is not such a list.
+std::vector<int> parse_cpu_list(const std::string& text);
+// "0-1", "1", "0,2".
+std::string cpu_list_text(const std::vector<int>& cpus);
+
+class ThreadPolicy {
+ public:
+  // The process's one policy.
+  static ThreadPolicy& instance();
+
+  // The calling thread joins `thread_class`, under `name` (shown in the table, top and /proc; 15 characters kept).
+  Placement enter(const std::string& name, ThreadClass thread_class);
+  // Another thread of this process (a DDS receive thread, found by its id).
+  Placement place(pid_t tid, const std::string& name, ThreadClass thread_class);
+
+  // Locks the process's memory as it is touched (mlockall with MCL_ONFAULT: the shared-memory mappings of a dozen
+  // peers are not faulted in at once), keeps freed heap instead of returning it, and reports what it got. Once.
+  std::string lock_memory();
+  // Every thread not placed so far becomes a helper: a thread inherits its creator's scheduling and cores, so one
+  // that DDS started from a loop would otherwise run real-time. Returns how many it moved.
+  int settle_unplaced();
+  // Touches `bytes` of the calling thread's stack, so that the loop never faults on it.
+  static void prefault_stack(size_t bytes = 256 * 1024);
+
+  const std::vector<int>& realtime_cpus() const { return realtime_cpus_; }
+  const std::vector<int>& all_cpus() const { return all_cpus_; }
+  bool realtime_permitted() const;
+
+  // Every thread of the process with its class (helper unless placed), policy, priority and CPUs as the kernel has
+  // them now: the table a service logs at start.
+  std::string table() const;
+
+ private:
+  ThreadPolicy();
+  Placement apply(pid_t tid, ThreadClass thread_class);
+
+  struct Known {
+    pid_t tid;
+    std::string name;
+    ThreadClass thread_class;
+  };
+  mutable std::mutex mutex_;
+  std::vector<Known> known_;
+  std::vector<int> realtime_cpus_;
+  std::vector<int> all_cpus_;
+  std::string memory_;
+};
+
+}  // namespace mf::realtime
