@@ -18,3 +18,9 @@ target_compile_definitions(mf-latency-probe PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGF
 set_target_properties(mf-latency-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 magfloor_benchmark(latency_bench SOURCES latency_bench.cpp DEPS magfloor_test_support magfloor_realtime)
 add_dependencies(latency_bench mf-latency-probe)
+
+# Each service's CPU while an installation levitates, beside a bare Fast DDS relay (issue 17).
+magfloor_benchmark(cpu_budget_bench SOURCES cpu_budget_bench.cpp DEPS magfloor_test_support magfloor_dds magfloor_launch)
+target_compile_definitions(cpu_budget_bench PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
+add_dependencies(cpu_budget_bench mf-latency-probe magfloor-launch magfloor-supervisor magfloor-sim magfloor-amplifier
+  magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)

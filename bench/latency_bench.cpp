@@ -1,16 +1,21 @@
 // Pose -> coil target at the amplifier, across three processes (bench/latency/latency_probe_main.cpp: a pose
 // source, a relay that runs the controller core's cycle on each pose, the amplifier's filtered reader), on one host
-// (shared memory) and across three network namespaces (UDP over the test bed's bridge), beside a ping over the same
-// hops (the relay computes nothing) and a bare 1 kHz clock_nanosleep loop's wake-up latency, all in one run.
-// MAGFLOOR_LATENCY_SECONDS sets each measurement's length (60 s by default, issue 10); the namespaces need root.
-// This machine is a shared VM: absolute tails measure it; the ratios to the ping and the bare loop measure us.
+// (shared memory, the services' real-time policy: every loop and feed on the real-time core) and across three
+// network namespaces (UDP over the test bed's bridge), beside a ping over the same hops (the relay computes
+// nothing), a bare 1 kHz clock_nanosleep loop's wake-up latency, and a peer DDS: Cyclone DDS's ddsperf 1 kHz
+// ping/pong round trip on loopback (Debian's cyclonedds-tools; two hops, as source -> relay -> sink), all in one
+// run. MAGFLOOR_LATENCY_SECONDS sets each measurement's length (60 s by default); the namespaces need root. This
+// machine is a shared VM: absolute tails measure it; the ratios to the ping and the bare loop measure us.
 #include <benchmark/benchmark.h>
 
 #include <sys/wait.h>
 #include <time.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <memory>
 #include <sstream>
@@ -60,11 +65,8 @@ void BM_BareLoopWakeUp(benchmark::State& state) {
   }
 }
 
-// Runs source -> relay -> sink, on one host or each in a namespace of its own; the sink's percentiles. `pin_cpu`
-// >= 0 runs all three on that one core (taskset), as an operator gives the loop a core of its own (CPUAffinity= in
-// the systemd units): on this VM a wake-up crossing to an idle core costs some 40 us (its halt exit), one on the
-// same core some 7 us, and each hop wakes two threads.
-void pipeline(benchmark::State& state, const std::string& relay_mode, bool across_hosts, int pin_cpu = -1) {
+// Runs source -> relay -> sink, on one host or each in a namespace of its own; the sink's percentiles.
+void pipeline(benchmark::State& state, const std::string& relay_mode, bool across_hosts) {
   using mf::testing::Process;
   std::unique_ptr<mf::testing::TestBed> bed;
   std::vector<std::string> env;
@@ -77,13 +79,9 @@ void pipeline(benchmark::State& state, const std::string& relay_mode, bool acros
     }
     env = {"MAGFLOOR_DDS_PROFILE=magfloor_lan"};
   }
-  auto on = [&](const std::string& host, std::vector<std::string> argv) {
-    if (pin_cpu >= 0) argv.insert(argv.begin(), {"/usr/bin/taskset", "-c", std::to_string(pin_cpu)});
-    return bed ? bed->on(host, argv, env) : argv;
-  };
+  auto on = [&](const std::string& host, std::vector<std::string> argv) { return bed ? bed->on(host, argv, env) : argv; };
   const std::string probe = mf::testing::test_bin_path("mf-latency-probe");
-  const std::string domain =
-      std::to_string(200 + (across_hosts ? 1 : 0) + (relay_mode == "ping" ? 2 : 0) + (pin_cpu >= 0 ? 4 : 0));
+  const std::string domain = std::to_string(200 + (across_hosts ? 1 : 0) + (relay_mode == "ping" ? 2 : 0));
   const std::string secs = std::to_string(seconds());
   for (auto _ : state) {
     mf::testing::clean_dds_shared_memory();
@@ -104,17 +102,55 @@ void pipeline(benchmark::State& state, const std::string& relay_mode, bool acros
 
 void BM_PingOneHost(benchmark::State& s) { pipeline(s, "ping", false); }
 void BM_PoseToTargetOneHost(benchmark::State& s) { pipeline(s, "controller", false); }
-void BM_PingOneHostOneCore(benchmark::State& s) { pipeline(s, "ping", false, 1); }
-void BM_PoseToTargetOneHostOneCore(benchmark::State& s) { pipeline(s, "controller", false, 1); }
 void BM_PingAcrossHosts(benchmark::State& s) { pipeline(s, "ping", true); }
 void BM_PoseToTargetAcrossHosts(benchmark::State& s) { pipeline(s, "controller", true); }
+
+// Cyclone DDS's ddsperf: pong, and ping at 1 kHz, on loopback only (a configuration of its own with the loopback
+// interface and unicast peers: nothing leaves the host). It prints a line a second with that second's round-trip
+// percentiles; the rows are their medians over the run.
+void BM_DdsperfRoundTripOneHost(benchmark::State& state) {
+  using mf::testing::Process;
+  const std::string config = "/tmp/mf_ddsperf_" + std::to_string(getpid()) + ".xml";
+  std::ofstream(config) << "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
+                           "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
+                           "<ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
+                           "</Discovery></Domain></CycloneDDS>";
+  setenv("CYCLONEDDS_URI", ("file://" + config).c_str(), 1);
+  const std::string secs = std::to_string(static_cast<int>(seconds()));
+  for (auto _ : state) {
+    Process pong({"/usr/bin/ddsperf", "-i", "207", "-D", std::to_string(static_cast<int>(seconds()) + 5), "pong"});
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    Process ping({"/usr/bin/ddsperf", "-i", "207", "-D", secs, "ping", "1000Hz"});
+    ping.wait(std::chrono::milliseconds(static_cast<int64_t>(seconds() * 1000) + 20000));
+    // "... size 12 mean 26.7us min 13.3us 50% 19.4us 90% 42.3us 99% 117.2us max 251.0us cnt 997"
+    std::vector<double> p50, p99;
+    std::istringstream out(ping.output());
+    std::string line;
+    while (std::getline(out, line)) {
+      const auto a = line.find(" 50% "), b = line.find(" 99% ");
+      if (a == std::string::npos || b == std::string::npos || line.find(" cnt ") == std::string::npos) continue;
+      p50.push_back(std::atof(line.c_str() + a + 5));
+      p99.push_back(std::atof(line.c_str() + b + 5));
+    }
+    if (p50.empty()) {
+      state.SkipWithError(("ddsperf printed no round trips: " + ping.output().substr(0, 500)).c_str());
+      break;
+    }
+    std::sort(p50.begin(), p50.end());
+    std::sort(p99.begin(), p99.end());
+    state.counters["p50_us"] = p50[p50.size() / 2];
+    state.counters["p99_us"] = p99[p99.size() / 2];
+    state.counters["seconds"] = static_cast<double>(p50.size());
+  }
+  unsetenv("CYCLONEDDS_URI");
+  std::remove(config.c_str());
+}
 
 }  // namespace
 
 BENCHMARK(BM_BareLoopWakeUp)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PingOneHost)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PoseToTargetOneHost)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_PingOneHostOneCore)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_PoseToTargetOneHostOneCore)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_DdsperfRoundTripOneHost)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PingAcrossHosts)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PoseToTargetAcrossHosts)->Iterations(1)->Unit(benchmark::kSecond);

@@ -2,6 +2,9 @@
 # Runs fastddsgen (with -typeobject, so a spy can print samples by discovered type) at build time and
 # compiles what it writes into a static library. Generated code is never checked in.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+# One fastddsgen at a time: two running side by side (ninja -j) were seen to read an included IDL file as empty
+# ("common.idl:1:0: mismatched input '<EOF>'"), the preprocessor's temporary files colliding.
+set_property(GLOBAL APPEND PROPERTY JOB_POOLS fastddsgen=1)
 
 function(magfloor_idl_library target)
   cmake_parse_arguments(ARG "" "" "IDLS" ${ARGN})
@@ -24,6 +27,7 @@ function(magfloor_idl_library target)
       COMMAND ${FASTDDSGEN} -cs -typeobject -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${out_dir} ${abs}
       DEPENDS ${abs_idls}
       COMMENT "fastddsgen ${stem}.idl"
+      JOB_POOL fastddsgen
       VERBATIM)
     list(APPEND sources ${out_dir}/${stem}.cxx ${out_dir}/${stem}PubSubTypes.cxx ${out_dir}/${stem}TypeObject.cxx)
   endforeach()

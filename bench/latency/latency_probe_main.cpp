@@ -1,10 +1,12 @@
 // The processes of the latency benchmark (bench/latency_bench.cpp), each on its own host or all on one:
 //   mf-latency-probe source DOMAIN SECONDS           mf/pose at 1 kHz, stamped at the write
 //   mf-latency-probe relay DOMAIN controller|ping     on each pose: the controller core's cycle (MagFloor, 768 coils)
-//                                                      or nothing (ping), then mf/coil_targets carrying the pose's stamp
+//                                                      or nothing (ping, the bare relay of the CPU budget
+//                                                      benchmark), then mf/coil_targets carrying the pose's stamp
 //   mf-latency-probe sink DOMAIN SECONDS SECTION      the amplifier's side: its section's targets (content filter);
 //                                                      prints "latency_us p50 p99 p999 samples" on exit
-// Every process uses the services' own readers, writers, QoS profiles and real-time set-up.
+// Every process uses the services' own readers, writers, QoS profiles and real-time set-up: a loop woken by the
+// receive thread that hands it the newest sample (common/dds/latest_sample.hpp), as the controller's is.
 #include <signal.h>
 
 #include <algorithm>
@@ -18,10 +20,12 @@
 #include "bench/levitating_controller.hpp"
 #include "coilsPubSubTypes.h"
 #include "common/dds/clock.hpp"
+#include "common/dds/latest_sample.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/thread_policy.hpp"
+#include "common/realtime/wakeup.hpp"
 #include "posePubSubTypes.h"
 
 namespace {
@@ -71,7 +75,9 @@ int source(uint32_t domain, double seconds) {
 
 int relay(uint32_t domain, bool with_controller) {
   auto p = participant(domain, "latency/relay");
-  mf::dds::Reader<mf::msg::MoverPosePubSubType> poses(*p, mf::dds::kPoseTopic);
+  mf::realtime::Wakeup arrived;
+  mf::dds::LatestSample<mf::msg::MoverPosePubSubType> poses(*p, mf::dds::kPoseTopic, nullptr, nullptr,
+                                                            [&] { arrived.post(); });
   mf::dds::Writer<mf::msg::CoilTargetsPubSubType> targets(*p, mf::dds::kCoilTargetsTopic);
   mf::bench::LevitatingController controller(false);  // the controller benchmark's set-up
   go_realtime(*p);
@@ -83,17 +89,15 @@ int relay(uint32_t domain, bool with_controller) {
   out.enable(true);
   out.coil_count(96);
   while (!g_stop) {
-    if (!poses.wait_for_data(std::chrono::milliseconds(100))) continue;
-    while (poses.take(pose)) {
-      if (with_controller) {
-        const auto& o = controller.cycle();
-        for (int i = 0; i < 96; ++i) out.current_a()[i] = static_cast<float>(o.allocation.current_a[i % o.allocation.current_a.size()]);
-      }
-      out.cycle(pose.frame_number());
-      out.stamp().measured_ns(pose.stamp().published_ns());
-      out.stamp().published_ns(mf::dds::wall_ns());
-      targets.write(out);
+    if (!arrived.wait_for(std::chrono::milliseconds(100)) || !poses.take(pose)) continue;
+    if (with_controller) {
+      const auto& o = controller.cycle();
+      for (int i = 0; i < 96; ++i) out.current_a()[i] = static_cast<float>(o.allocation.current_a[i % o.allocation.current_a.size()]);
     }
+    out.cycle(pose.frame_number());
+    out.stamp().measured_ns(pose.stamp().published_ns());
+    out.stamp().published_ns(mf::dds::wall_ns());
+    targets.write(out);
   }
   return 0;
 }
@@ -101,7 +105,9 @@ int relay(uint32_t domain, bool with_controller) {
 int sink(uint32_t domain, double seconds, unsigned section) {
   auto p = participant(domain, "latency/sink");
   const auto filter = mf::dds::section_filter(mf::dds::kCoilTargetsTopic, section);
-  mf::dds::Reader<mf::msg::CoilTargetsPubSubType> targets(*p, mf::dds::kCoilTargetsTopic, nullptr, &filter);
+  mf::realtime::Wakeup arrived;
+  mf::dds::LatestSample<mf::msg::CoilTargetsPubSubType> targets(*p, mf::dds::kCoilTargetsTopic, nullptr, &filter,
+                                                                [&] { arrived.post(); });
   go_realtime(*p);
   std::printf("ready\n");
   std::fflush(stdout);
@@ -111,12 +117,10 @@ int sink(uint32_t domain, double seconds, unsigned section) {
   // From the first sample, `seconds` of samples.
   int64_t end_ns = 0;
   while (!g_stop && (end_ns == 0 || mf::dds::wall_ns() < end_ns)) {
-    if (!targets.wait_for_data(std::chrono::milliseconds(100))) continue;
-    while (targets.take(t)) {
-      const int64_t now = mf::dds::wall_ns();
-      if (end_ns == 0) end_ns = now + static_cast<int64_t>(seconds * 1e9);
-      latency_us.push_back(static_cast<double>(now - t.stamp().measured_ns()) * 1e-3);
-    }
+    if (!arrived.wait_for(std::chrono::milliseconds(100)) || !targets.take(t)) continue;
+    const int64_t now = mf::dds::wall_ns();
+    if (end_ns == 0) end_ns = now + static_cast<int64_t>(seconds * 1e9);
+    latency_us.push_back(static_cast<double>(now - t.stamp().measured_ns()) * 1e-3);
   }
   std::sort(latency_us.begin(), latency_us.end());
   auto at = [&](double q) { return latency_us.empty() ? -1.0 : latency_us[static_cast<size_t>(q * static_cast<double>(latency_us.size() - 1))]; };

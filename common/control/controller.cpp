@@ -28,6 +28,7 @@ void Controller::configure(const ControllerSettings& s, const mf::magnetics::Har
   if (!model || !map || map->coils().empty()) throw std::invalid_argument("the controller needs a model and a coil map");
   if (!(s.period_s > 0)) throw std::invalid_argument("controller period must be positive");
   s_ = s;
+  height_known_ = false;
   configured_gains_ = s.gains;
   model_ = model;
   map_ = map;
@@ -256,7 +257,14 @@ const ControllerOutputs& Controller::update(const ControllerInputs& in) {
     }
   }
   out_.reference_used = last_reference_;
-  out_.reference_used[kZ] += map_->height_at(last_reference_[kX], last_reference_[kY]);  // eq. 4.11-4.16
+  // eq. 4.11-4.16; the height is looked up again only when the reference moved (a search over every coil).
+  if (last_reference_[kX] != height_x_ || last_reference_[kY] != height_y_ || !height_known_) {
+    height_x_ = last_reference_[kX];
+    height_y_ = last_reference_[kY];
+    reference_height_m_ = map_->height_at(height_x_, height_y_);
+    height_known_ = true;
+  }
+  out_.reference_used[kZ] += reference_height_m_;
 
   if (out_.state != ControllerState::kActive) {
     zero_outputs();

@@ -136,6 +136,8 @@ class Controller {
   WrenchAllocator allocator_;
   SafetyMonitor safety_;
   mf::geometry::YawUnwrap yaw_;
+  double height_x_ = 0, height_y_ = 0, reference_height_m_ = 0;  // the coil height under the last reference
+  bool height_known_ = false;
   mf::magnetics::WrenchMatrix gamma_;
   Vector6 integral_ = Vector6::Zero();
   Vector6 last_reference_ = Vector6::Zero();

@@ -141,6 +141,13 @@ inline ContentFilter section_report_filter(const TopicSpec& spec) {
   return {std::string(spec.name) + "/reports", "report = TRUE", {}, kSectionReportFilterClass};
 }
 
+// The filter a per-mover service uses to receive its own mover's samples only (section_filter.hpp: the leading
+// key), so that a loop woken by a sample is woken by its mover's.
+inline ContentFilter mover_filter(const TopicSpec& spec, unsigned mover_id) {
+  return {std::string(spec.name) + "/mover" + std::to_string(mover_id), "mover_id = %0", {std::to_string(mover_id)},
+          kSectionFilterClass};
+}
+
 // The filter an amplifier uses to receive its own section's samples only (section_filter.hpp).
 inline ContentFilter section_filter(const TopicSpec& spec, unsigned section_id) {
   return {std::string(spec.name) + "/section" + std::to_string(section_id), "section_id = %0",

@@ -1,6 +1,6 @@
 #pragma once
-// A content filter on the section of a keyed, section-first sample (mf/coil_targets, mf/coil_feedback): it reads
-// the uint16 section_id straight from the serialized sample. Fast DDS 2.9's default SQL filter evaluates through
+// A content filter on the leading uint16 key of a sample (section_id of mf/coil_targets and mf/coil_feedback,
+// mover_id of mf/pose, mf/reference, mf/sensor/camera): it reads the key straight from the serialized sample. Fast DDS 2.9's default SQL filter evaluates through
 // DynamicData; with eight sections at 1 kHz its filtered readers received well under half their samples. Every
 // MagFloor participant registers this one, so writers filter for their readers.
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
@@ -11,7 +11,8 @@ inline constexpr const char* kSectionFilterClass = "MAGFLOOR_SECTION";
 // mf/coil_feedback's section reports only (its `report` flag, right after section_id): what the controller reads.
 inline constexpr const char* kSectionReportFilterClass = "MAGFLOOR_SECTION_REPORTS";
 
-// Expression: "section_id = %0"; parameter 0: the section id.
+// Expression: "section_id = %0" or "mover_id = %0" (the class reads the leading key whatever its name); parameter 0:
+// the id.
 eprosima::fastdds::dds::IContentFilterFactory& section_filter_factory();
 // Expression: "report = TRUE"; no parameters.
 eprosima::fastdds::dds::IContentFilterFactory& section_report_filter_factory();

@@ -24,7 +24,7 @@ inline constexpr TopicSpec kCameraTopic{"mf/sensor/camera", "mf.sensor.camera.wr
 inline constexpr TopicSpec kLaserTopic{"mf/sensor/laser", "mf.sensor.laser.writer", "mf.sensor.laser.reader", true, 0.010};
 inline constexpr TopicSpec kPoseTopic{"mf/pose", "mf.pose.writer", "mf.pose.reader", true, 0.010};
 inline constexpr TopicSpec kSimTruthTopic{"mf/sim/truth", "mf.sim.truth.writer", "mf.sim.truth.reader", true};
-inline constexpr TopicSpec kReferenceTopic{"mf/reference", "mf.reference.writer", "mf.reference.reader", true, 0.005};
+inline constexpr TopicSpec kReferenceTopic{"mf/reference", "mf.reference.writer", "mf.reference.reader", true, 0.05};
 inline constexpr TopicSpec kPlannerStateTopic{"mf/planner/state", "mf.planner.state.writer", "mf.planner.state.reader"};
 inline constexpr TopicSpec kCoilTargetsTopic{"mf/coil_targets", "mf.coil_targets.writer", "mf.coil_targets.reader", true, 0.005};
 inline constexpr TopicSpec kCoilFeedbackTopic{"mf/coil_feedback", "mf.coil_feedback.writer", "mf.coil_feedback.reader", true, 0.005};

@@ -18,11 +18,12 @@ namespace mf::magnetics {
 double EdgeSeries::operator()(double u, double cz, double u0, double u_end) const {
   if (u > u_end) return 0.0;
   const double phase = w(cz) * (u - u0);
-  double f = c[0](cz);
-  for (int n = 1; n <= 3; ++n) {
-    f += c[2 * n - 1](cz) * std::cos(n * phase) + c[2 * n](cz) * std::sin(n * phase);
-  }
-  return f;
+  // cos and sin of 2 and 3 times the phase by the angle-sum identities: one sincos for the three harmonics (the
+  // controller evaluates this for most active coils every cycle, and the trigonometry was half its time).
+  const double c1 = std::cos(phase), s1 = std::sin(phase);
+  const double c2 = c1 * c1 - s1 * s1, s2 = 2 * s1 * c1;
+  const double c3 = c2 * c1 - s2 * s1, s3 = s2 * c1 + c2 * s1;
+  return c[0](cz) + c[1](cz) * c1 + c[2](cz) * s1 + c[3](cz) * c2 + c[4](cz) * s2 + c[5](cz) * c3 + c[6](cz) * s3;
 }
 
 namespace {

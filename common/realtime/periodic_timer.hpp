@@ -56,6 +56,8 @@ class PeriodicTimer {
   // How late the last wait_next() returned after the period's end (a wake-up's latency, or an overrun).
   int64_t lateness_ns() const { return lateness_ns_; }
   int64_t period_ns() const { return period_ns_; }
+  // The deadline the last wait_next() slept to (or found passed), CLOCK_MONOTONIC ns.
+  int64_t deadline_ns() const { return static_cast<int64_t>(next_.tv_sec) * 1'000'000'000 + next_.tv_nsec; }
 
  private:
   int64_t period_ns_;

@@ -168,7 +168,7 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- mf/reference: 1 kHz planner reference -->
+    <!-- mf/reference: the planner's reference, every 1 kHz step while it changes, every 20 ms while it holds -->
     <data_writer profile_name="mf.reference.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>

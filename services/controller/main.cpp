@@ -19,6 +19,7 @@
 #include "common/control/startup_sequence.hpp"
 #include "common/dds/clock.hpp"
 #include "common/dds/command_client.hpp"
+#include "common/dds/latest_sample.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/realtime/loop_stats.hpp"
@@ -60,8 +61,10 @@ class ControllerService {
         mover_id_(static_cast<uint16_t>(inst_.movers(mover_index).id())),
         model_(mf::magnetics::HarmonicModel::load(mf::magnetics::default_harmonic_model_path())),
         map_(mf::stator::CoilMap::from_config(inst_.stator())),
-        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()),
-        references_(rt.participant(), mf::dds::kReferenceTopic, &rt.events()),
+        pose_filter_(mf::dds::mover_filter(mf::dds::kPoseTopic, mover_id_)),
+        reference_filter_(mf::dds::mover_filter(mf::dds::kReferenceTopic, mover_id_)),
+        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events(), &pose_filter_, [this] { pose_arrived_.post(); }),
+        references_(rt.participant(), mf::dds::kReferenceTopic, &rt.events(), &reference_filter_),
         feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events(), &report_filter_),
         targets_(rt.participant(), mf::dds::kCoilTargetsTopic, &rt.events()),
         status_(rt.participant(), mf::dds::kControllerStatusTopic, &rt.events()),
@@ -200,45 +203,16 @@ class ControllerService {
   }
 
   // ---- the 1 kHz loop ----------------------------------------------------------------------------------------
-  void take_inputs(mc::ControllerInputs& in, int64_t& pose_ns) {
-    while (poses_.take(pose_msg_))
-      if (pose_msg_.mover_id() == mover_id_) {
+  // Waits for this mover's next pose until the cycle is due (sample_clock.hpp); true if one came. The receive
+  // thread hands the pose over and wakes this one (common/dds/latest_sample.hpp).
+  bool wait_for_pose(mf::realtime::SampleClock& clock, mc::ControllerInputs& in, int64_t& pose_ns, int64_t& due_ns) {
+    while (true) {
+      if (poses_.take(pose_msg_)) {
         mf::translate::pose_input(pose_msg_, in);
         pose_ns = pose_msg_.stamp().measured_ns();
+        // When fusion handed it to DDS, on this loop's clock (the hosts of one floor share their wall clock).
+        due_ns = mf::dds::monotonic_ns() - (mf::dds::wall_ns() - pose_msg_.stamp().published_ns());
         have_pose_ = true;
-      }
-    while (references_.take(reference_msg_))
-      if (reference_msg_.mover_id() == mover_id_) {
-        mf::translate::reference_input(reference_msg_, in);
-        have_reference_ = true;
-      }
-    while (feedback_.take(feedback_msg_)) {
-      const int id = feedback_msg_.section_id();
-      const int slot = id < static_cast<int>(slot_of_.size()) ? slot_of_[id] : -1;
-      if (slot < 0) continue;
-      core_.set_section_report(id, mf::translate::section_report(feedback_msg_));
-      seen_[slot] = true;
-      bool all_on = feedback_msg_.drive_count() >= sections_[slot].drives;
-      for (int d = 0; d < sections_[slot].drives && all_on; ++d)
-        all_on = feedback_msg_.drive_state()[d] == mf::msg::DRIVE_OPERATION_ENABLED;
-      drives_on_[slot] = all_on;
-    }
-  }
-
-  // Waits for this mover's next pose until the cycle is due (sample_clock.hpp); true if one came. Other movers'
-  // poses wake the wait too and are passed over.
-  bool wait_for_pose(mf::realtime::SampleClock& clock, mc::ControllerInputs& in, int64_t& pose_ns, int64_t& due_ns) {
-    const uint32_t frame_before = in.frame;
-    while (true) {
-      while (poses_.take(pose_msg_))
-        if (pose_msg_.mover_id() == mover_id_) {
-          mf::translate::pose_input(pose_msg_, in);
-          pose_ns = pose_msg_.stamp().measured_ns();
-          // When fusion handed it to DDS, on this loop's clock (the hosts of one floor share their wall clock).
-          due_ns = mf::dds::monotonic_ns() - (mf::dds::wall_ns() - pose_msg_.stamp().published_ns());
-          have_pose_ = true;
-        }
-      if (in.frame != frame_before) {
         // A frame that came early (a late one's successor, Fig. 4.3) waits for the cycle's spacing.
         if (clock.earliest_ns() > mf::dds::monotonic_ns()) {
           const timespec until{static_cast<time_t>(clock.earliest_ns() / 1'000'000'000),
@@ -248,16 +222,15 @@ class ControllerService {
         return true;
       }
       const int64_t left = clock.latest_ns() - mf::dds::monotonic_ns();
-      if (left <= 0 || !poses_.wait_for_data(std::chrono::nanoseconds(left))) return false;
+      if (left <= 0 || !pose_arrived_.wait_for(std::chrono::nanoseconds(left))) return false;
     }
   }
 
   void take_inputs(mc::ControllerInputs& in) {
-    while (references_.take(reference_msg_))
-      if (reference_msg_.mover_id() == mover_id_) {
-        mf::translate::reference_input(reference_msg_, in);
-        have_reference_ = true;
-      }
+    if (references_.take(reference_msg_)) {
+      mf::translate::reference_input(reference_msg_, in);
+      have_reference_ = true;
+    }
     while (feedback_.take(feedback_msg_)) {
       const int id = feedback_msg_.section_id();
       const int slot = id < static_cast<int>(slot_of_.size()) ? slot_of_[id] : -1;
@@ -459,8 +432,10 @@ class ControllerService {
   std::vector<int> slot_of_;
   // The sections' reports only (a state change, or every 10 ms): not their 1 kHz currents, which are the plant's.
   const mf::dds::ContentFilter report_filter_ = mf::dds::section_report_filter(mf::dds::kCoilFeedbackTopic);
-  mf::dds::Reader<mf::msg::MoverPosePubSubType> poses_;
-  mf::dds::Reader<mf::msg::ReferencePubSubType> references_;
+  mf::realtime::Wakeup pose_arrived_;  // before its reader, whose receive thread posts it
+  mf::dds::ContentFilter pose_filter_, reference_filter_;
+  mf::dds::LatestSample<mf::msg::MoverPosePubSubType> poses_;
+  mf::dds::LatestSample<mf::msg::ReferencePubSubType> references_;
   mf::dds::Reader<mf::msg::CoilFeedbackPubSubType> feedback_;
   mf::dds::Writer<mf::msg::CoilTargetsPubSubType> targets_;
   mf::dds::Writer<mf::msg::ControllerStatusPubSubType> status_;

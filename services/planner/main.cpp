@@ -16,11 +16,13 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dds/clock.hpp"
+#include "common/dds/latest_sample.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/config/parameters.hpp"
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
+#include "common/planner/reference_schedule.hpp"
 #include "common/realtime/mailbox.hpp"
 #include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/thread_policy.hpp"
@@ -71,7 +73,8 @@ class PlannerService {
         installation_(rt.installation()),
         reference_(rt.participant(), mf::dds::kReferenceTopic, &rt.events()),
         state_(rt.participant(), mf::dds::kPlannerStateTopic, &rt.events()),
-        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events()),
+        pose_filter_(mf::dds::mover_filter(mf::dds::kPoseTopic, mover_id_)),
+        poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events(), &pose_filter_),
         controller_state_(rt.participant(), mf::dds::kControllerStateTopic, &rt.events()),
         loop_stats_(rt.loop_stats("reference", 1.0 / rt.installation().planner().rate_hz())) {
     // The controller's state, kept by the receive thread for the command and the 1 kHz threads.
@@ -244,8 +247,7 @@ class PlannerService {
       }
       was_levitating = levitating;
       const int64_t now = mf::dds::wall_ns();
-      while (poses_.take(pose)) {
-        if (pose.mover_id() != mover_id_) continue;
+      if (poses_.take(pose)) {  // the newest, handed over by the receive thread
         in.pose_valid = false;
         mf::translate::pose_input(pose, in);
         if (in.pose_valid) last_pose_ns = now;
@@ -255,8 +257,10 @@ class PlannerService {
       // holds still, so that the controller has a place to lift to.
       in.follow_resting_mover = controller_seen_ && controller.state != mf::control::ControllerState::kActive;
       const auto& out = core_.update(in);
-      mf::translate::to_reference(out, now, msg);
-      reference_.write(msg);
+      if (reference_schedule_.due(out, mf::dds::monotonic_ns())) {  // 1 kHz while it changes (reference_schedule.hpp)
+        mf::translate::to_reference(out, now, msg);
+        reference_.write(msg);
+      }
       hand_over_results();
       if (out.mode != last_mode || out.run_id != last_run || core_.iteration() != last_iteration) {
         last_mode = out.mode;
@@ -359,9 +363,11 @@ class PlannerService {
   mf::config::Installation installation_;  // with the parameters changed since start (command thread only)
   mf::stator::CoilMap coil_map_;
   mp::Planner core_;
+  mp::ReferenceSchedule reference_schedule_;  // 1 kHz thread
   mf::dds::Writer<mf::msg::ReferencePubSubType> reference_;
   mf::dds::Writer<mf::msg::PlannerStatePubSubType> state_;
-  mf::dds::Reader<mf::msg::MoverPosePubSubType> poses_;
+  mf::dds::ContentFilter pose_filter_;
+  mf::dds::LatestSample<mf::msg::MoverPosePubSubType> poses_;
   mp::IlcSettings ilc_;
   double step_s_ = 0.001;
   std::atomic<uint64_t> controller_view_{mf::translate::pack({})};  // before its reader, which fills it

@@ -1,16 +1,19 @@
 // pose-fusion: mf/sensor/camera and/or mf/sensor/laser -> mf/pose, one per mover (thesis ch. 5), through the
 // common/sensing/pose_fusion core: the laser solve of §5.3 (with the calibrated frame pose, §5.4), unlimited yaw
 // (Algorithm 4.2), the sensor's frame counter, staleness after 5 frames, a jump-free fallback between sources.
-// One wait-set thread; nothing is done in a listener.
+// One loop thread, woken by the receive thread that hands it the newest frame (common/dds/latest_sample.hpp);
+// nothing else is done on the receive thread.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "common/dds/clock.hpp"
+#include "common/dds/latest_sample.hpp"
 #include "common/dds/listeners.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/sensing/fusion_config.hpp"
 #include "common/realtime/thread_policy.hpp"
+#include "common/realtime/wakeup.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/sensing.hpp"
 #include "posePubSubTypes.h"
@@ -30,10 +33,14 @@ int run(mf::service::Runtime& rt) {
   fusion.configure(mf::sensing::fusion_settings(inst));
   if (inst.sensors().has_laser() && !inst.sensors().laser().calibration_file().empty())
     spdlog::info("pose-fusion: laser frame pose from {}", inst.sensors().laser().calibration_file());
-  std::optional<mf::dds::Reader<mf::msg::CameraFramePubSubType>> camera;
-  std::optional<mf::dds::Reader<mf::msg::LaserFramePubSubType>> laser;
-  if (inst.sensors().has_camera()) camera.emplace(rt.participant(), mf::dds::kCameraTopic, &rt.events());
-  if (inst.sensors().has_laser()) laser.emplace(rt.participant(), mf::dds::kLaserTopic, &rt.events());
+  mf::realtime::Wakeup frame_arrived;
+  const auto camera_filter = mf::dds::mover_filter(mf::dds::kCameraTopic, mover);
+  std::optional<mf::dds::LatestSample<mf::msg::CameraFramePubSubType>> camera;
+  std::optional<mf::dds::LatestSample<mf::msg::LaserFramePubSubType>> laser;
+  if (inst.sensors().has_camera())
+    camera.emplace(rt.participant(), mf::dds::kCameraTopic, &rt.events(), &camera_filter, [&] { frame_arrived.post(); });
+  if (inst.sensors().has_laser())
+    laser.emplace(rt.participant(), mf::dds::kLaserTopic, &rt.events(), nullptr, [&] { frame_arrived.post(); });
   mf::dds::Writer<mf::msg::MoverPosePubSubType> poses(rt.participant(), mf::dds::kPoseTopic, &rt.events());
   auto& stats = rt.loop_stats("sensor", stats_period_s(inst));
   rt.set_state(mf::service::Lifecycle::kActive,
@@ -59,18 +66,14 @@ int run(mf::service::Runtime& rt) {
     last_frame_ns = now;
   };
   while (!rt.stop_requested()) {
-    // Wake on the stream (the laser's alone when there is no camera), or after 2 ms to notice staleness.
-    if (camera) camera->wait_for_data(std::chrono::milliseconds(2));
-    else laser->wait_for_data(std::chrono::milliseconds(2));
-    if (camera)
-      while (camera->take(c))
-        if (c.mover_id() == mover) {
-          handled(c.stamp().published_ns());
-          fusion.camera(c.frame_number(), c.stamp().measured_ns(), c.valid(), mf::translate::pose6(c.pose_in_global()));
-        }
+    // Woken by a frame, or after 2 ms to notice staleness.
+    frame_arrived.wait_for(std::chrono::milliseconds(2));
+    if (camera && camera->take(c)) {
+      handled(c.stamp().published_ns());
+      fusion.camera(c.frame_number(), c.stamp().measured_ns(), c.valid(), mf::translate::pose6(c.pose_in_global()));
+    }
     if (laser) {
-      while (laser->take(l)) {
-        if (l.mover_id() != mover) continue;
+      if (laser->take(l) && l.mover_id() == mover) {
         if (!camera) handled(l.stamp().published_ns());
         for (int k = 0; k < 8; ++k) {
           h[k] = l.displacement_m()[k];

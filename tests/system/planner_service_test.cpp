@@ -109,15 +109,29 @@ class PlannerService : public ::testing::Test {
   std::atomic<bool> stop_poses_{false};
 };
 
-TEST_F(PlannerService, PublishesAt1kHzFromTheRestingPlaceAtLevitationHeight) {
+// It steps at 1 kHz; while the reference holds still it is published every 20 ms, while it moves every step.
+TEST_F(PlannerService, StepsAt1kHzFromTheRestingPlaceAtLevitationHeightAndPublishesEveryStepOnlyWhileMoving) {
   EXPECT_DOUBLE_EQ(last_.position_in_global().z_m(), 0.006);
   EXPECT_DOUBLE_EQ(last_.position_in_global().x_m(), 0.0);
-  const uint64_t first = last_.step();
-  std::this_thread::sleep_for(1s);
-  ASSERT_TRUE(next_reference(1s));
-  const double rate = static_cast<double>(last_.step() - first) / 1.0;
-  EXPECT_GT(rate, 900);
-  EXPECT_LT(rate, 1150);
+  uint64_t steps = 0;
+  int samples = 0;
+  auto count_for = [&](std::chrono::milliseconds span) {
+    samples = 0;
+    const bool first_came = next_reference(1s);
+    const uint64_t first = last_.step();
+    const auto until = std::chrono::steady_clock::now() + span;
+    while (std::chrono::steady_clock::now() < until)
+      if (next_reference(50ms)) ++samples;
+    steps = first_came ? last_.step() - first : 0;
+  };
+  count_for(1s);
+  EXPECT_GT(steps, 900u);
+  EXPECT_LT(steps, 1150u);
+  EXPECT_GT(samples, 40);  // holding: 50 a second
+  EXPECT_LT(samples, 60);
+  ASSERT_EQ(ctl({"shape", "circle", "r=30mm", "v=100mm/s"}).exit_code, 0);
+  count_for(500ms);
+  EXPECT_GT(samples, 0.9 * static_cast<double>(steps));  // moving: every step
 }
 
 TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
