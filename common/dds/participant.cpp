@@ -1,12 +1,16 @@
 #include "common/dds/participant.hpp"
 
+#include <arpa/inet.h>
 #include <dirent.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include <spdlog/spdlog.h>
@@ -145,6 +149,11 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   shared_memory_ = has_shared_memory_transport(qos);
   static std::atomic<int> participants_in_process{0};
   port_block_ = mf::launch::shm_port_block(getpid(), participants_in_process++);
+  if (options.client && shared_memory_) {
+    client_slot_ = mf::launch::ClientSlot::take(options.domain_id);
+    if (client_slot_) port_block_ = client_slot_->port_block();
+    else spdlog::debug("{}: every client slot of domain {} is taken; ports of this process's own", name_, options.domain_id);
+  }
   if (shared_memory_) place_on_shared_memory(qos, port_block_);
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
   // any writer's type, nested types included (DESIGN.md, Fast DDS notes). Every participant runs its client too:
@@ -170,6 +179,7 @@ Participant::~Participant() {
   participant_->unregister_content_filter_factory(kSectionFilterClass);
   participant_->unregister_content_filter_factory(kSectionReportFilterClass);
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  if (client_slot_) client_slot_->release_clean();
 }
 
 fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport& type) {
@@ -187,21 +197,61 @@ fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport&
   return topic;
 }
 
+namespace {
+
+// True if nothing on this host has the UDP port: a bind of our own, closed again before Fast DDS binds it (Fast DDS
+// logs an error for a port it cannot bind; this way it is never asked to).
+bool udp_port_free(uint32_t port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return free;
+}
+
+// Across hosts the streams come over UDP: a port of the domain's range that Fast DDS's own numbering (7400 + 250 d
+// + 10/11 + 2 p) reaches only past participant 95.
+constexpr uint32_t kUdpStreamPortOffset = 205;
+constexpr int kUdpStreamPortAttempts = 44;
+
+}  // namespace
+
 fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description, fdds::DataReaderQos qos,
                                              fdds::DataReaderListener* listener, const fdds::StatusMask& mask,
                                              bool stream) {
-  if (!stream || !shared_memory_) return subscriber_->create_datareader(description, qos, listener, mask);
+  if (!stream) return subscriber_->create_datareader(description, qos, listener, mask);
   std::lock_guard lock(stream_mutex_);
-  if (!stream_locators_.empty()) {
+  if (!stream_locators_.empty() || stream_port_failed_) {
     qos.endpoint().unicast_locator_list = stream_locators_;
     return subscriber_->create_datareader(description, qos, listener, mask);
   }
-  // The first stream reader opens the port. Fast DDS says nothing when a port cannot be opened (another process has
-  // it), but it starts one receive thread for every port it does open: no new thread, try the next port.
-  for (int attempt = 0; attempt < kStreamPortAttempts; ++attempt) {
-    const uint32_t port = port_block_ + kStreamPort + static_cast<uint32_t>(attempt) * 4u * mf::launch::kPortBlockStride;
+  // The first stream reader opens the port. Fast DDS starts one receive thread for every port it opens (and says
+  // nothing when a shared-memory port cannot be opened because another process has it): no new thread, try the next.
+  auto candidate = [&](int attempt) -> std::optional<eprosima::fastrtps::rtps::Locator_t> {
+    if (shared_memory_) {
+      if (attempt >= kStreamPortAttempts) return std::nullopt;
+      return shared_memory_locator(port_block_ + kStreamPort +
+                                   static_cast<uint32_t>(attempt) * 4u * mf::launch::kPortBlockStride);
+    }
+    fdds::DomainParticipantQos pq;
+    participant_->get_qos(pq);
+    if (attempt >= kUdpStreamPortAttempts || !has_udp_transport(pq)) return std::nullopt;
+    const uint32_t port = 7400u + 250u * domain_id_ + kUdpStreamPortOffset + static_cast<uint32_t>(attempt);
+    eprosima::fastrtps::rtps::Locator_t any;  // 0.0.0.0: Fast DDS expands it to the profile's interfaces
+    any.kind = LOCATOR_KIND_UDPv4;
+    any.port = port <= 65535 && udp_port_free(port) ? port : 0;
+    return any;
+  };
+  for (int attempt = 0;; ++attempt) {
+    const auto locator = candidate(attempt);
+    if (!locator) break;
+    if (locator->port == 0) continue;  // a UDP port in use or out of range
     eprosima::fastrtps::rtps::LocatorList_t locators;
-    locators.push_back(shared_memory_locator(port));
+    locators.push_back(*locator);
     qos.endpoint().unicast_locator_list = locators;
     const std::vector<pid_t> before = own_threads();
     fdds::DataReader* reader = subscriber_->create_datareader(description, qos, listener, mask);
@@ -212,15 +262,15 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description
     if (!made.empty()) {
       stream_locators_ = locators;
       stream_threads_ = made;
-      spdlog::debug("{}: stream port {} (shared memory), {} receive thread(s)", name_, port, made.size());
+      spdlog::debug("{}: stream port {} ({}), {} receive thread(s)", name_, locator->port,
+                    shared_memory_ ? "shared memory" : "UDP", made.size());
       return reader;
     }
     subscriber_->delete_datareader(reader);
   }
-  spdlog::warn("{}: no shared-memory stream port could be opened; the 1 kHz topics arrive on the default locators",
-               name_);
+  spdlog::warn("{}: no stream port could be opened; the 1 kHz topics arrive on the default locators", name_);
+  stream_port_failed_ = true;
   qos.endpoint().unicast_locator_list.clear();
-  shared_memory_ = false;
   return subscriber_->create_datareader(description, qos, listener, mask);
 }
 

@@ -4,11 +4,14 @@
 #include <map>
 #include <mutex>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <sys/types.h>
 #include <vector>
+
+#include "common/launch/client_slots.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -35,6 +38,9 @@ struct ParticipantOptions {
   std::string discovery_server;                // "ip:port": become a client of that discovery server
   // Told of discovery (participants, endpoints, types): the spy's. Not owned; must outlive the participant.
   eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
+  // A tool that joins the domain and leaves it again (spy, recorder, ctl): its shared-memory ports come from the
+  // domain's client slots (common/launch/client_slots.hpp), so that the services' maps stop growing.
+  bool client = false;
 };
 
 // $MAGFLOOR_QOS_FILE, else deploy/qos/magfloor_qos.xml of the source tree the binary was built from.
@@ -76,13 +82,13 @@ class Participant {
   // samples on the process's stream port: a shared-memory port of its own, announced alone, so that a writer on
   // this host sends each sample once, over shared memory (the profile's UDP transport would carry every sample a
   // second time), and Fast DDS's thread on that port is the one that feeds the loops (stream_threads()). Where the
-  // profile has no shared memory (across hosts), a stream reader is an ordinary one.
+  // profile has no shared memory (across hosts), the stream port is a UDP port of its own, for the same thread.
   eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::TopicDescription* description,
                                                     eprosima::fastdds::dds::DataReaderQos qos,
                                                     eprosima::fastdds::dds::DataReaderListener* listener,
                                                     const eprosima::fastdds::dds::StatusMask& mask, bool stream);
-  // The threads Fast DDS made to receive on the stream port (empty until the first stream reader, or without
-  // shared memory): the real-time policy's feed threads.
+  // The threads Fast DDS made to receive on the stream port (empty until the first stream reader, or when none
+  // could be opened): the real-time policy's feed threads.
   std::vector<pid_t> stream_threads() const;
   bool has_shared_memory() const { return shared_memory_; }
 
@@ -112,8 +118,10 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   bool shared_memory_ = false;
   uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
+  std::optional<mf::launch::ClientSlot> client_slot_;  // a client's, released clean once the participant is gone
   mutable std::mutex stream_mutex_;
   eprosima::fastrtps::rtps::LocatorList_t stream_locators_;  // empty until opened
+  bool stream_port_failed_ = false;                           // none could be opened: the default locators
   std::vector<pid_t> stream_threads_;
   std::mutex watched_mutex_;
   std::vector<DeadlineWatched*> watched_;

@@ -1,7 +1,8 @@
 magfloor_library(magfloor_diagnostics
   SOURCES fields.cpp sample_format.cpp content_filter.cpp stream_stats.cpp topic_health.cpp topic_pattern.cpp csv_log.cpp
+          soak_report.cpp
   DEPS nlohmann_json::nlohmann_json fmt::fmt)
 magfloor_gtest(diagnostics_test
   SOURCES tests/sample_format_test.cpp tests/content_filter_test.cpp tests/stream_stats_test.cpp
-          tests/topic_health_test.cpp tests/csv_log_test.cpp tests/stream_deadline_test.cpp
+          tests/topic_health_test.cpp tests/csv_log_test.cpp tests/stream_deadline_test.cpp tests/soak_report_test.cpp
   DEPS magfloor_diagnostics)

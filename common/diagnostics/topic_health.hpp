@@ -12,7 +12,7 @@ struct TopicExpectation {
   std::string topic;
   std::string writer;          // the service that should write it
   double rate_hz = 0;          // per instance; 0 for "on change", "on demand", "once", ...
-  double deadline_s = 0;       // the reader profile's deadline period; 0: none
+  double deadline_s = 0;       // the topic table's deadline_s, else the reader profile's deadline; 0: none
 };
 
 // The lowest rate named in a topic table rate text ("1 kHz", "500 Hz", "sensor rate (1 kHz / 500 Hz)"); 0 when it

@@ -18,6 +18,11 @@ DomainObserver::DomainObserver(const ObserverOptions& options) : options_(option
   participant_ = std::make_unique<dds::Participant>(p);
   graph_->set_self(id_text(participant_->get()->guid().guidPrefix));
   for (const auto& t : table_.topic()) {
+    // A stream's deadline is the table's, counted by its consumers (no DDS deadline on the streams' readers).
+    if (t.deadline_s() > 0) {
+      deadline_s_[t.name()] = t.deadline_s();
+      continue;
+    }
     fdds::DataReaderQos qos;
     if (participant_->subscriber()->get_datareader_qos_from_profile(t.reader_profile(), qos) != ReturnCode_t::RETCODE_OK)
       continue;

@@ -12,6 +12,8 @@ namespace mf::launch {
 
 inline constexpr uint32_t kPortBlockBase = 0x40000000u;
 inline constexpr uint32_t kPortBlockStride = 0x01000000u;  // four ports per pid, pid_max <= 2^22
+// Participants 0..3 of a process, each with four stream-port attempts a block apart (participant.cpp).
+inline constexpr uint64_t kProcessPortsEnd = kPortBlockBase + 16ull * kPortBlockStride;  // the client slots lie above
 enum ShmPortRole : uint32_t { kMetatrafficPort = 0, kUserPort = 1, kStreamPort = 2 };
 
 inline uint32_t shm_port_block(pid_t pid, int participant_in_process) {
@@ -20,7 +22,7 @@ inline uint32_t shm_port_block(pid_t pid, int participant_in_process) {
 
 // The process a port of this numbering belongs to; nullopt for a port Fast DDS numbered itself.
 inline std::optional<pid_t> shm_port_owner(uint64_t port) {
-  if (port < kPortBlockBase || port > 0xFFFFFFFFull) return std::nullopt;
+  if (port < kPortBlockBase || port >= kProcessPortsEnd) return std::nullopt;
   return static_cast<pid_t>(((port - kPortBlockBase) % kPortBlockStride) / 4u);
 }
 

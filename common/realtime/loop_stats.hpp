@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <ctime>
 
 namespace mf::realtime {
 
@@ -16,6 +17,8 @@ struct LoopSnapshot {
   double lateness_p99_us = 0;
   double lateness_max_us = 0;
   double longest_input_gap_ms = 0;  // the longest time without a new input (a pose, a target)
+  int64_t lateness_max_at_ns = 0;    // when (CLOCK_REALTIME) the latest cycle and the longest gap came, 0: none yet
+  int64_t longest_input_gap_at_ns = 0;
 };
 
 class LoopStats {
@@ -30,10 +33,12 @@ class LoopStats {
     bins_[bin_of(ns)].fetch_add(1, std::memory_order_relaxed);
     cycles_.fetch_add(1, std::memory_order_relaxed);
     if (overran) overruns_.fetch_add(1, std::memory_order_relaxed);
-    raise(max_ns_, ns);
+    if (raise(max_ns_, ns)) max_at_ns_.store(wall_now_ns(), std::memory_order_relaxed);
   }
   // The loop went `gap_ns` without a new input before this one.
-  void record_input_gap(int64_t gap_ns) { raise(max_gap_ns_, gap_ns); }
+  void record_input_gap(int64_t gap_ns) {
+    if (raise(max_gap_ns_, gap_ns)) max_gap_at_ns_.store(wall_now_ns(), std::memory_order_relaxed);
+  }
 
   // Counts since start; `since` (an earlier snapshot's counts, from counts()) gives the window after it.
   using Counts = std::array<uint32_t, kBins>;
@@ -52,6 +57,8 @@ class LoopStats {
     s.lateness_p99_us = percentile_us(now, since, total, 0.99);
     s.lateness_max_us = static_cast<double>(max_ns_.load(std::memory_order_relaxed)) * 1e-3;
     s.longest_input_gap_ms = static_cast<double>(max_gap_ns_.load(std::memory_order_relaxed)) * 1e-6;
+    s.lateness_max_at_ns = max_at_ns_.load(std::memory_order_relaxed);
+    s.longest_input_gap_at_ns = max_gap_at_ns_.load(std::memory_order_relaxed);
     return s;
   }
 
@@ -68,10 +75,17 @@ class LoopStats {
   }
 
  private:
-  static void raise(std::atomic<int64_t>& a, int64_t v) {
+  // True if `v` became the new maximum.
+  static bool raise(std::atomic<int64_t>& a, int64_t v) {
     int64_t old = a.load(std::memory_order_relaxed);
-    while (v > old && !a.compare_exchange_weak(old, v, std::memory_order_relaxed)) {
-    }
+    while (v > old)
+      if (a.compare_exchange_weak(old, v, std::memory_order_relaxed)) return true;
+    return false;
+  }
+  static int64_t wall_now_ns() {
+    timespec t{};
+    clock_gettime(CLOCK_REALTIME, &t);
+    return static_cast<int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
   }
   static double percentile_us(const Counts& now, const Counts* since, uint64_t total, double q) {
     if (total == 0) return 0;
@@ -89,6 +103,8 @@ class LoopStats {
   std::atomic<uint64_t> overruns_{0};
   std::atomic<int64_t> max_ns_{0};
   std::atomic<int64_t> max_gap_ns_{0};
+  std::atomic<int64_t> max_at_ns_{0};
+  std::atomic<int64_t> max_gap_at_ns_{0};
 };
 
 }  // namespace mf::realtime

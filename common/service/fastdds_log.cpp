@@ -11,9 +11,12 @@ namespace {
 // Messages Fast DDS 2.9 logs in ordinary operation, not worth an operator's attention: the shared-memory
 // buffer notice on normal traffic (upstream issue 6206), a reader unmatching a deleted writer at shutdown, and
 // the SQL content filter's cleanup complaint when type objects are registered, and data that reaches a
-// participant while its reader is still being created.
+// participant while its reader is still being created, and the type lookup service registering a type it has
+// already registered (seen in the spy when more than one peer answers for a type it was not built with; a
+// registration that really conflicts fails the spy's own TopicTap with a reason).
 constexpr const char* kBenign[] = {"segment_size may be insufficient", "Automatically unmatching on ~WriterProxy",
-                                   "Error deleting DynamicData", "Data received when NO readers are listening"};
+                                   "Error deleting DynamicData", "Data received when NO readers are listening",
+                                   "Another type with the same name"};
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
  public:

@@ -141,6 +141,8 @@ void report_loops(Runtime::Impl& impl, const std::string& instance) {
     r.window_p50_us(static_cast<float>(window.lateness_p50_us));
     r.window_p99_us(static_cast<float>(window.lateness_p99_us));
     r.longest_input_gap_ms(static_cast<float>(all.longest_input_gap_ms));
+    r.lateness_max_at_ns(all.lateness_max_at_ns);
+    r.longest_input_gap_at_ns(all.longest_input_gap_at_ns);
     r.rss_kb(rss);
     impl.loop_writer->write(r);
   }

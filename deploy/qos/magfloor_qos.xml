@@ -189,6 +189,11 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- Every reliable writer heartbeats every 100 ms while a reader has not acknowledged what it holds (Fast DDS
+         stops the heartbeat once all is acknowledged). A writer and a reader that match each other at once race:
+         the writer's first heartbeat and the reader's first ACKNACK can each come before the other side knows its
+         peer, and then a transient-local sample (the controller's state, to a planner that just started) waited
+         for the default 3 s heartbeat period: measured, half the planner's starts refused a goal for want of it. -->
     <!-- mf/planner/state: the planner's mode and learning progress, on change -->
     <data_writer profile_name="mf.planner.state.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
@@ -198,6 +203,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -287,6 +293,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -309,6 +316,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -330,6 +338,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -351,6 +360,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -372,6 +382,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -396,6 +407,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -418,6 +430,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
@@ -439,6 +452,7 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 

@@ -271,7 +271,8 @@ class ControllerService {
       const int64_t t0 = mf::dds::monotonic_ns();
       loop_stats_.record(clock.start(t0, new_frame, due_ns), clock.last_overran());
       if (new_frame) {
-        loop_stats_.record_input_gap(t0 - last_pose_mono);
+        // The longest pose gap while it levitates (before, the sensors may still be starting).
+        if (lifted_) loop_stats_.record_input_gap(t0 - last_pose_mono);
         last_pose_mono = t0;
       }
       mailbox_.poll([this](Request& r) { return apply(r); });

@@ -56,13 +56,13 @@ int run(mf::service::Runtime& rt) {
                mf::realtime::ThreadPolicy::instance().enter("mf-fusion", mf::realtime::ThreadClass::kLoop).text());
   mf::realtime::ThreadPolicy::prefault_stack();
   const auto period_ns = static_cast<int64_t>(stats_period_s(inst) * 1e9);
-  int64_t last_frame_ns = mf::dds::monotonic_ns();
+  int64_t last_frame_ns = 0;  // none yet: the first frame ends no gap
   // How late a frame is handled: from its writer's hand-over to now (the hosts of one floor share their clock).
   auto handled = [&](int64_t published_ns) {
     const int64_t late = mf::dds::wall_ns() - published_ns;
     stats.record(late, late >= period_ns);
     const int64_t now = mf::dds::monotonic_ns();
-    stats.record_input_gap(now - last_frame_ns);
+    if (last_frame_ns) stats.record_input_gap(now - last_frame_ns);
     last_frame_ns = now;
   };
   while (!rt.stop_requested()) {

@@ -284,6 +284,7 @@ int main(int argc, char** argv) {
     mf::introspection::SpyOptions options;
     options.participant = o.participant;
     options.participant.name = "spy/" + std::to_string(getpid());
+    options.participant.client = true;
     Spy spy(options);
     spy.set_topic_filter(mf::diagnostics::TopicPattern(o.topics));
     spy.set_content_filter(mf::diagnostics::ContentFilter(o.where));

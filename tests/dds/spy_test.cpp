@@ -154,7 +154,7 @@ TEST(Spy, HealthFlagsAStoppedWriterWithinThreeDeadlines) {
   const std::string out = spy.output();
   const auto at = out.rfind('\n', out.find("OK -> TIMED OUT"));
   const double flagged_s = std::stod(out.substr(at == std::string::npos ? 0 : at + 1));
-  const double deadline_s = 0.010;  // mf.pose.reader's deadline
+  const double deadline_s = 0.010;  // mf/pose's deadline_s in deploy/topics.textproto
   std::printf("flagged %.1f ms after the writer was killed (limit %.0f ms)\n", (flagged_s - killed_s) * 1e3,
               3e3 * deadline_s);
   EXPECT_LT(flagged_s - killed_s, 3 * deadline_s) << out;

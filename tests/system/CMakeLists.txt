@@ -21,3 +21,9 @@ magfloor_gtest(multihost_test SOURCES multihost_test.cpp
 add_dependencies(multihost_test magfloor-supervisor magfloorctl magfloor-sim magfloor-amplifier
   magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
 set_tests_properties(multihost_test PROPERTIES FIXTURES_REQUIRED magnetics_table)
+
+# The suite's soak (issue 17): three minutes levitating under goals, shapes and diagnostics clients joining and
+# leaving; magfloor-soak fails on a shut-off, a refused motion, a failed diagnostics round, or a service's memory
+# grown by 1 MB after its first minute. Its report is left beside the build.
+add_test(NAME soak_test COMMAND magfloor-soak --minutes 3 --domain 97 --out ${CMAKE_BINARY_DIR}/soak_test.json)
+set_tests_properties(soak_test PROPERTIES FIXTURES_REQUIRED magnetics_table LABELS system TIMEOUT 480)

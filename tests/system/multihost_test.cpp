@@ -239,6 +239,7 @@ TEST_F(MultiHost, ACutSectionLinkFailsItSafeAndShutsTheMoverOffNamingIt) {
 
   // Plugged back in and reset, it levitates again.
   bed_->restore("rack1");
+  last = status();  // the mover rests where it fell
   // The link was down for longer than a participant's lease: the hosts find each other again at the next
   // discovery announcement, a few seconds on. Until then the controller's enable is refused ("1 of 2 amplifiers
   // answered"), and the operator tries again.
@@ -251,7 +252,19 @@ TEST_F(MultiHost, ACutSectionLinkFailsItSafeAndShutsTheMoverOffNamingIt) {
     enable = ctl({"enable"});
   } while (enable.exit_code != 0 && std::chrono::steady_clock::now() < give_up);
   ASSERT_EQ(enable.exit_code, 0) << enable.output;
-  ASSERT_TRUE(wait_levitating(0, 0, 0.2, 60s, &last)) << last.dump() << "\n" << logs();
+  // It lifts where it came to rest (the planner's reference follows a mover that does not levitate): no jump.
+  double rest_x_mm = 0, rest_y_mm = 0;
+  if (const json movers = last.is_object() ? last.value("movers", json::array()) : json::array();
+      !movers.empty() && movers[0].contains("pose")) {
+    rest_x_mm = movers[0]["pose"]["x_mm"].get<double>();
+    rest_y_mm = movers[0]["pose"]["y_mm"].get<double>();
+  }
+  // Lifted with the integrators of all axes but z off (§3.2), as the operator's enable does; then ki on.
+  ASSERT_TRUE(wait_levitating(rest_x_mm, rest_y_mm, 1.0, 60s, &last)) << last.dump() << "\n" << logs();
+  const auto ki = ctl({"ki", "on"});
+  ASSERT_EQ(ki.exit_code, 0) << ki.output;
+  EXPECT_TRUE(wait_levitating(rest_x_mm, rest_y_mm, 0.2, 30s, &last))
+      << "rest (" << rest_x_mm << ", " << rest_y_mm << ") mm\n" << last.dump() << "\n" << logs();
 }
 
 TEST_F(MultiHost, KillingTheControllerLeavesEverySectionAtZeroAmps) {

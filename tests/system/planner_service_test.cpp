@@ -154,7 +154,7 @@ TEST_F(PlannerService, RefusesMotionWhileTheMoverDoesNotLevitateAndStopsARunWhen
   const auto refused = ctl({"goal", "x=10mm"});
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
   EXPECT_NE(refused.output.find("not levitating: its controller shut off (pose not updated"), std::string::npos)
-      << refused.output;
+      << refused.output << planner_->output();
   EXPECT_NE(refused.output.find("ctl reset, then ctl enable"), std::string::npos) << refused.output;
   set_controller(mf::msg::CONTROLLER_ACTIVE, mf::msg::SHUTOFF_NONE, true);
   std::this_thread::sleep_for(200ms);

@@ -1,0 +1,91 @@
+#include "common/diagnostics/soak_report.hpp"
+
+#include <ctime>
+
+#include <fmt/format.h>
+
+namespace mf::diagnostics {
+namespace {
+
+// hh:mm:ss.mmm local time, "-" for none.
+std::string clock_text(int64_t ns) {
+  if (ns <= 0) return "-";
+  const time_t secs = static_cast<time_t>(ns / 1'000'000'000);
+  tm t{};
+  localtime_r(&secs, &t);
+  return fmt::format("{:02}:{:02}:{:02}.{:03}", t.tm_hour, t.tm_min, t.tm_sec, (ns / 1'000'000) % 1000);
+}
+
+}  // namespace
+
+std::vector<std::string> SoakReport::failures() const {
+  std::vector<std::string> f;
+  if (shutoffs) f.push_back(fmt::format("{} shut-off{}", shutoffs, shutoffs == 1 ? "" : "s"));
+  if (failsafes) f.push_back(fmt::format("{} section fail-safe{}", failsafes, failsafes == 1 ? "" : "s"));
+  if (motions_refused) f.push_back(fmt::format("{} of {} goals and shapes refused", motions_refused, motions));
+  if (diagnostics_failed) f.push_back(fmt::format("{} of {} diagnostics rounds failed", diagnostics_failed, diagnostics_rounds));
+  for (const auto& m : memory) {
+    if (m.gone) f.push_back(m.instance + " was gone at the end");
+    else if (m.end_kb - m.settled_kb >= kRssGrowthLimitKb)
+      f.push_back(fmt::format("{} grew {} kB after the first minute ({} -> {} kB)", m.instance, m.end_kb - m.settled_kb,
+                              m.settled_kb, m.end_kb));
+  }
+  return f;
+}
+
+nlohmann::json SoakReport::to_json() const {
+  nlohmann::json j{{"installation", installation},
+                   {"minutes", minutes},
+                   {"shutoffs", shutoffs},
+                   {"failsafes", failsafes},
+                   {"events", events},
+                   {"motions", motions},
+                   {"motions_refused", motions_refused},
+                   {"diagnostics_rounds", diagnostics_rounds},
+                   {"diagnostics_failed", diagnostics_failed},
+                   {"recorder_rounds_with_drops", recorder_rounds_with_drops},
+                   {"longest_pose_gap_ms", longest_pose_gap_ms},
+                   {"passed", failures().empty()},
+                   {"failures", failures()}};
+  for (const auto& l : loops)
+    j["loops"].push_back({{"instance", l.instance}, {"loop", l.loop}, {"cycles", l.cycles}, {"overruns", l.overruns},
+                          {"lateness_p50_us", l.lateness_p50_us}, {"lateness_p99_us", l.lateness_p99_us},
+                          {"lateness_max_us", l.lateness_max_us}, {"longest_input_gap_ms", l.longest_input_gap_ms},
+                          {"lateness_max_at_ns", l.lateness_max_at_ns}, {"longest_input_gap_at_ns", l.longest_input_gap_at_ns}});
+  j["host"] = {{"witness", host.witness}, {"wakeups", host.wakeups}, {"max_late_ms", host.max_late_ms},
+               {"max_late_at_ns", host.max_late_at_ns}, {"late_over_5ms", host.late_over_5ms}};
+  for (const auto& m : memory)
+    j["memory"].push_back({{"instance", m.instance}, {"levitating_kb", m.levitating_kb}, {"settled_kb", m.settled_kb},
+                           {"end_kb", m.end_kb}, {"gone", m.gone}});
+  return j;
+}
+
+std::string SoakReport::to_text() const {
+  std::string t = fmt::format("soak of {}: {:.1f} min, {} shut-offs, {} section fail-safes, {} goals and shapes ({} "
+                              "refused), {} diagnostics rounds ({} failed, {} with the recorder missing samples), "
+                              "longest pose gap {:.1f} ms\n",
+                              installation, minutes, shutoffs, failsafes, motions, motions_refused, diagnostics_rounds,
+                              diagnostics_failed, recorder_rounds_with_drops, longest_pose_gap_ms);
+  t += "loop lateness (how late each cycle started), since each service started:\n";
+  t += fmt::format("  {:<16} {:<10} {:>10} {:>9} {:>8} {:>8} {:>10} {:>12} {:>9} {:>12}\n", "service", "loop", "cycles",
+                   "overruns", "p50 us", "p99 us", "max us", "max at", "gap ms", "gap at");
+  for (const auto& l : loops)
+    t += fmt::format("  {:<16} {:<10} {:>10} {:>9} {:>8.0f} {:>8.0f} {:>10.0f} {:>12} {:>9.1f} {:>12}\n", l.instance,
+                     l.loop, l.cycles, l.overruns, l.lateness_p50_us, l.lateness_p99_us, l.lateness_max_us,
+                     clock_text(l.lateness_max_at_ns), l.longest_input_gap_ms, clock_text(l.longest_input_gap_at_ns));
+  if (host.wakeups > 0)
+    t += fmt::format("the host itself: a witness thread ({}, beside no loop) woke at most {:.1f} ms late (at {}), {} "
+                     "times 5 ms or more in {} wake-ups; a loop stall at that instant is the host's, not the stack's\n",
+                     host.witness, host.max_late_ms, clock_text(host.max_late_at_ns), host.late_over_5ms, host.wakeups);
+  t += "resident memory, kB (levitating / after the first minute / end):\n";
+  for (const auto& m : memory)
+    t += fmt::format("  {:<16} {:>8} {:>8} {:>8}{}\n", m.instance, m.levitating_kb, m.settled_kb, m.end_kb,
+                     m.gone ? "  (gone)" : fmt::format("  {:+} kB", m.end_kb - m.settled_kb));
+  for (const auto& e : events) t += "  event: " + e + "\n";
+  const auto f = failures();
+  if (f.empty()) t += "PASSED\n";
+  for (const auto& line : f) t += "FAILED: " + line + "\n";
+  return t;
+}
+
+}  // namespace mf::diagnostics

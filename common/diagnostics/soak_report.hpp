@@ -1,0 +1,60 @@
+#pragma once
+// What a soak (magfloor-soak, `./magfloor soak --minutes N`) found, and whether it passed: no shut-off and no
+// section fail-safe while the mover was meant to levitate, every goal and shape accepted, and no service's resident
+// memory grown by kRssGrowthLimitKb or more from the end of the first minute (by then every kind of diagnostics
+// client has joined and left once, so later growth is a leak, not a first use) to the end. DDS-free.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mf::diagnostics {
+
+inline constexpr int64_t kRssGrowthLimitKb = 1024;
+
+struct SoakLoop {
+  std::string instance, loop;
+  uint64_t cycles = 0, overruns = 0;
+  double lateness_p50_us = 0, lateness_p99_us = 0, lateness_max_us = 0;
+  double longest_input_gap_ms = 0;
+  int64_t lateness_max_at_ns = 0, longest_input_gap_at_ns = 0;  // CLOCK_REALTIME
+};
+
+struct SoakMemory {
+  std::string instance;
+  int64_t levitating_kb = 0;  // when the mover first levitated
+  int64_t settled_kb = 0;     // after the first minute
+  int64_t end_kb = 0;
+  bool gone = false;          // the process was not there at the end
+};
+
+// The host's own stalls, as a witness thread beside no loop saw them (common/realtime/host_stall_probe.hpp).
+struct SoakHost {
+  std::string witness;          // how the witness ran, e.g. "SCHED_FIFO 90 on CPU 0"
+  uint64_t wakeups = 0;
+  double max_late_ms = 0;
+  int64_t max_late_at_ns = 0;   // CLOCK_REALTIME
+  uint64_t late_over_5ms = 0;
+};
+
+struct SoakReport {
+  std::string installation;
+  double minutes = 0;
+  int shutoffs = 0, failsafes = 0;
+  std::vector<std::string> events;  // their texts
+  int motions = 0, motions_refused = 0;
+  int diagnostics_rounds = 0, diagnostics_failed = 0;
+  int recorder_rounds_with_drops = 0;  // the recorder's own readers missed samples (reported, not failed)
+  double longest_pose_gap_ms = 0;   // the controller's, while levitating
+  std::vector<SoakLoop> loops;
+  std::vector<SoakMemory> memory;
+  SoakHost host;
+
+  // Why it failed, one line each; empty when it passed.
+  std::vector<std::string> failures() const;
+  nlohmann::json to_json() const;
+  std::string to_text() const;
+};
+
+}  // namespace mf::diagnostics

@@ -1,0 +1,40 @@
+#pragma once
+// A witness for the host itself: a thread that sleeps 1 ms at a time (clock_nanosleep to an absolute time) on a CPU
+// that carries no loop, at a SCHED_FIFO priority above the loops', and keeps how late it woke. Nothing of MagFloor
+// can delay it there, so when it wakes 24 ms late at the same instant as the loops, the host stopped (a virtual
+// machine's vCPUs paused, a kernel stall), not the stack. magfloor-soak runs one beside the installation it holds.
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+namespace mf::realtime {
+
+struct HostStallSnapshot {
+  uint64_t wakeups = 0;
+  int64_t max_late_ns = 0;
+  int64_t max_late_at_ns = 0;   // CLOCK_REALTIME of that wake-up; 0: none yet
+  uint64_t late_over_5ms = 0;   // wake-ups 5 ms or more late
+  std::string placement;        // "SCHED_FIFO 90 on CPU 0", or why it got less
+};
+
+class HostStallProbe {
+ public:
+  static constexpr int kPriority = 90;  // above kRealtimePriority: nothing of the stack preempts it
+  HostStallProbe();                      // starts the thread
+  ~HostStallProbe();
+  HostStallProbe(const HostStallProbe&) = delete;
+  HostStallProbe& operator=(const HostStallProbe&) = delete;
+  HostStallSnapshot snapshot() const;
+
+ private:
+  void run();
+  std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> wakeups_{0}, late_over_5ms_{0};
+  std::atomic<int64_t> max_late_ns_{0}, max_late_at_ns_{0};
+  std::string placement_;
+  std::atomic<bool> placed_{false};
+  std::thread thread_;
+};
+
+}  // namespace mf::realtime
