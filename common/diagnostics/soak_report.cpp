@@ -56,7 +56,8 @@ nlohmann::json SoakReport::to_json() const {
                {"max_late_at_ns", host.max_late_at_ns}, {"late_over_5ms", host.late_over_5ms}};
   for (const auto& m : memory)
     j["memory"].push_back({{"instance", m.instance}, {"levitating_kb", m.levitating_kb}, {"settled_kb", m.settled_kb},
-                           {"end_kb", m.end_kb}, {"gone", m.gone}});
+                           {"end_kb", m.end_kb}, {"gone", m.gone}, {"cpu_percent", m.cpu_percent},
+                           {"realtime_cpu_percent", m.realtime_cpu_percent}});
   return j;
 }
 
@@ -77,10 +78,16 @@ std::string SoakReport::to_text() const {
     t += fmt::format("the host itself: a witness thread ({}, beside no loop) woke at most {:.1f} ms late (at {}), {} "
                      "times 5 ms or more in {} wake-ups; a loop stall at that instant is the host's, not the stack's\n",
                      host.witness, host.max_late_ms, clock_text(host.max_late_at_ns), host.late_over_5ms, host.wakeups);
-  t += "resident memory, kB (levitating / after the first minute / end):\n";
-  for (const auto& m : memory)
-    t += fmt::format("  {:<16} {:>8} {:>8} {:>8}{}\n", m.instance, m.levitating_kb, m.settled_kb, m.end_kb,
-                     m.gone ? "  (gone)" : fmt::format("  {:+} kB", m.end_kb - m.settled_kb));
+  t += "resident memory, kB (levitating / after the first minute / end), and CPU (% of one core, real-time part):\n";
+  double cpu = 0, realtime = 0;
+  for (const auto& m : memory) {
+    t += fmt::format("  {:<16} {:>8} {:>8} {:>8}{}   cpu {:5.1f} %  rt {:5.1f} %\n", m.instance, m.levitating_kb,
+                     m.settled_kb, m.end_kb, m.gone ? "  (gone)" : fmt::format("  {:+6} kB", m.end_kb - m.settled_kb),
+                     m.cpu_percent, m.realtime_cpu_percent);
+    cpu += m.cpu_percent;
+    realtime += m.realtime_cpu_percent;
+  }
+  if (!memory.empty()) t += fmt::format("  {:<16} {:>36}   cpu {:5.1f} %  rt {:5.1f} %\n", "all", "", cpu, realtime);
   for (const auto& e : events) t += "  event: " + e + "\n";
   const auto f = failures();
   if (f.empty()) t += "PASSED\n";

@@ -27,6 +27,8 @@ struct SoakMemory {
   int64_t settled_kb = 0;     // after the first minute
   int64_t end_kb = 0;
   bool gone = false;          // the process was not there at the end
+  double cpu_percent = 0;     // of one core, from when it first levitated to the end
+  double realtime_cpu_percent = 0;  // the part its SCHED_FIFO threads ran
 };
 
 // The host's own stalls, as a witness thread beside no loop saw them (common/realtime/host_stall_probe.hpp).

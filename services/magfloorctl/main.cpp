@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <cstdio>
 #include <optional>
@@ -57,6 +58,15 @@ uint32_t resolve_domain(const Options& o) {
                         ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
                         : o.config_file;
   return mf::config::load_installation_file(file).network().domain_id();
+}
+
+// Ctrl-C ends --watch and --follow through the destructors: the participant leaves the domain and its client slot
+// is marked clean (a killed client's slot is never handed out again, common/launch/client_slots.hpp).
+volatile sig_atomic_t g_interrupted = 0;
+void on_interrupt(int) { g_interrupted = 1; }
+void stop_on_interrupt() {
+  signal(SIGINT, on_interrupt);
+  signal(SIGTERM, on_interrupt);
 }
 
 std::unique_ptr<mf::dds::Participant> make_participant(uint32_t domain) {
@@ -150,12 +160,14 @@ int cmd_status(const Options& o, uint32_t domain) {
     print_status(status, o);
     return 0;
   }
-  while (true) {
+  stop_on_interrupt();
+  while (!g_interrupted) {
     if (!o.json) std::printf("\033[H\033[2J");
     print_status(status, o);
     std::this_thread::sleep_for(500ms);
     readers.drain(status);
   }
+  return 0;
 }
 
 int cmd_services(const Options& o, uint32_t domain) {
@@ -185,7 +197,8 @@ int cmd_events(const Options& o, uint32_t domain) {
   mf::dds::Reader<mf::msg::EventPubSubType> events(*participant, mf::dds::kEventsTopic);
   const auto until = std::chrono::steady_clock::now() + timeout_of(o);
   bool any = false;
-  while (o.follow || std::chrono::steady_clock::now() < until) {
+  if (o.follow) stop_on_interrupt();
+  while (!g_interrupted && (o.follow || std::chrono::steady_clock::now() < until)) {
     events.wait_for_data(100ms);
     mf::msg::Event e;
     while (events.take(e)) {

@@ -1,6 +1,7 @@
 magfloor_gtest(system_up_test SOURCES up_test.cpp
-  DEPS magfloor_test_support nlohmann_json::nlohmann_json LABELS system TIMEOUT 240)
-add_dependencies(system_up_test magfloor-launch magfloor-supervisor magfloorctl)
+  DEPS magfloor_test_support nlohmann_json::nlohmann_json LABELS system TIMEOUT 900)
+add_dependencies(system_up_test magfloor-launch magfloor-supervisor magfloorctl magfloor-magnetics magfloor-sim
+  magfloor-amplifier magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
 
 magfloor_gtest(planner_service_test SOURCES planner_service_test.cpp
   DEPS magfloor_test_support magfloor_dds magfloor_planner LABELS service TIMEOUT 180)

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <thread>
@@ -114,6 +115,48 @@ TEST_F(UpTest, ADeadServiceStopsTheRestAndFails) {
   ASSERT_NE(status, -1);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << up.output();
   EXPECT_NE(up.output().find("supervisor (pid " + m[1].str() + ") killed by signal 9"), std::string::npos) << up.output();
+}
+
+// The first run as a new user meets it (issue 17): `./magfloor up` with an empty magnetics cache builds (nothing to
+// do by now), generates the ground-truth table showing its progress and the time left, and then levitates.
+TEST_F(UpTest, TheFirstUpMakesTheTableShowingItsProgressAndThenLevitates) {
+  const auto cache = std::filesystem::temp_directory_path() / ("mf_up_cache_" + domain());
+  std::filesystem::remove_all(cache);
+  Process up({"/usr/bin/env", "MAGFLOOR_CACHE_DIR=" + cache.string(), std::string(MAGFLOOR_SOURCE_ROOT) + "/magfloor",
+              "up", "--domain", domain()});
+  EXPECT_TRUE(up.wait_for_output("magfloor: building", 60s)) << up.output();
+  ASSERT_TRUE(up.wait_for_output("generating the ground-truth wrench table", 300s)) << up.output();
+  EXPECT_TRUE(up.wait_for_output("s left", 120s)) << up.output();
+  ASSERT_TRUE(up.wait_for_output("table written in", 600s)) << up.output();
+  EXPECT_TRUE(std::filesystem::exists(cache) && !std::filesystem::is_empty(cache));
+  ASSERT_TRUE(up.wait_for_output("start-up: levitating", 120s)) << up.output();
+  up.signal(SIGINT);
+  const int status = up.wait(30s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << up.output();
+  std::filesystem::remove_all(cache);
+}
+
+// Ctrl-C on a following client ends it cleanly: it leaves the domain and gives its shared-memory port slot back
+// clean, so that the next tool may take those ports (a killed one's are never handed out again).
+TEST_F(UpTest, CtrlCOnEventsFollowEndsItCleanlyAndFreesItsPortSlot) {
+  const std::string slot = "/tmp/magfloor-client-d" + domain() + "-0.lock";
+  std::remove(slot.c_str());
+  Process follow({bin_path("magfloorctl"), "--domain", domain(), "events", "--follow"});
+  std::this_thread::sleep_for(1500ms);
+  {
+    std::ifstream in(slot);
+    std::string state;
+    std::getline(in, state);
+    EXPECT_EQ(state, "busy") << "the client did not take slot 0 of its domain";
+  }
+  follow.signal(SIGINT);
+  const int status = follow.wait(10s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << follow.output();
+  std::ifstream in(slot);
+  std::string state;
+  std::getline(in, state);
+  EXPECT_EQ(state, "clean");
+  std::remove(slot.c_str());
 }
 
 TEST_F(UpTest, ABrokenConfigStartsNothing) {

@@ -1,6 +1,8 @@
 // magfloor-magnetics: regenerates the magnetics data of an installation's mover (./magfloor magnetics).
 //   table [--force]      the ground-truth wrench table, into the cache (skipped when a current one is there)
 //   fit [--out FILE]     fits the harmonic model to the table; writes the coefficients (committed) and REPORT.md
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -29,15 +31,25 @@ mm::WrenchTable load_or_make_table(const mm::MagneticsModelSpec& spec, bool forc
   std::printf("generating the ground-truth wrench table (%s)...\n", path.c_str());
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
+  // On a terminal a bar with the time left, redrawn each percent; in a log a line each 10 %.
+  const bool terminal = ::isatty(STDOUT_FILENO) != 0;
   int last = -1;
   auto table = mm::WrenchTable::generate(spec, mm::WrenchTableSpec{}, [&](double f) {
-    const int pct = static_cast<int>(f * 10) * 10;
-    if (pct != last) {
-      last = pct;
-      std::printf("  %d%%\n", pct);
-      std::fflush(stdout);
+    const int pct = static_cast<int>(f * 100);
+    if (pct == last || (!terminal && pct / 10 == last / 10)) return;
+    last = pct;
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string eta = f > 0.02 ? fmt::format("{:.0f} s left", elapsed_s * (1 - f) / f) : "estimating";
+    if (terminal) {
+      const int filled = pct * 30 / 100;
+      std::printf("\r  [%s%s] %3d %%  %s   ", std::string(static_cast<size_t>(filled), '#').c_str(),
+                  std::string(static_cast<size_t>(30 - filled), '.').c_str(), pct, eta.c_str());
+    } else {
+      std::printf("  %d %%, %s\n", pct / 10 * 10, eta.c_str());
     }
+    std::fflush(stdout);
   });
+  if (terminal) std::printf("\n");
   table.save(path);
   std::printf("table written in %.0f s: %s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), path.c_str());

@@ -4,8 +4,9 @@
 // a shape with magfloorctl every 30 s, runs the spy, the recorder and `magfloorctl status` against it every minute
 // (they join and leave the domain), and at the end reports the shut-offs and section fail-safes, the longest pose
 // gap, every loop's per-cycle lateness (p50, p99, max) from mf/service/loop, and every service's resident memory
-// when it first levitated, after the first minute and at the end (common/diagnostics/soak_report.hpp: the pass
-// criteria). Exit codes: 0 passed, 1 failed, 2 it could not start.
+// when it first levitated, after the first minute and at the end, with its CPU over the soak; beside them, how late
+// a witness thread on a CPU without loops woke (a stall of the host itself). The pass criteria:
+// common/diagnostics/soak_report.hpp. Exit codes: 0 passed, 1 failed, 2 it could not start.
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -102,6 +103,7 @@ class Soak {
     std::fflush(stdout);
     drain_events();  // the start-up's own events are not the soak's
     record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.levitating_kb = kb; });
+    sample_cpu_at_start();
     const auto start = std::chrono::steady_clock::now();
     const auto end = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(o_.minutes * 60));
@@ -135,6 +137,7 @@ class Soak {
                     host.late_over_5ms};
     if (!settled) record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.settled_kb = kb; });
     record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.end_kb = kb; });
+    record_cpu();
     collect_loops();
     drain_events();
     stack_.stop();
@@ -232,6 +235,24 @@ class Soak {
     }
   }
 
+  void sample_cpu_at_start() {
+    cpu_start_ns_ = mf::dds::monotonic_ns();
+    for (const auto& [name, pid] : pids_)
+      if (const auto s = mf::launch::sample_process(pid)) cpu_at_start_[name] = *s;
+  }
+  void record_cpu() {
+    const int64_t wall_ns = mf::dds::monotonic_ns() - cpu_start_ns_;
+    for (auto& m : report_.memory) {
+      const auto start = cpu_at_start_.find(m.instance);
+      const auto pid = pids_.find(m.instance);
+      if (start == cpu_at_start_.end() || pid == pids_.end()) continue;
+      if (const auto s = mf::launch::sample_process(pid->second)) {
+        m.cpu_percent = mf::launch::cpu_percent(start->second.cpu_ns, s->cpu_ns, wall_ns);
+        m.realtime_cpu_percent = mf::launch::cpu_percent(start->second.realtime_cpu_ns, s->realtime_cpu_ns, wall_ns);
+      }
+    }
+  }
+
   // Every loop's newest report (each service writes one a second).
   void collect_loops() {
     std::map<std::pair<std::string, std::string>, mf::msg::LoopReport> newest;
@@ -257,6 +278,8 @@ class Soak {
   mf::dds::Reader<mf::msg::EventPubSubType> events_;
   mf::dds::Reader<mf::msg::LoopReportPubSubType> loops_;
   std::map<std::string, pid_t> pids_;
+  std::map<std::string, mf::launch::ProcessSample> cpu_at_start_;
+  int64_t cpu_start_ns_ = 0;
   mf::diagnostics::SoakReport report_;
   mf::realtime::HostStallProbe witness_;  // started with the soak, beside the stack it holds
 };

@@ -24,6 +24,17 @@ TEST(SoakReport, AQuietHourPasses) {
   EXPECT_NE(r.to_text().find("+400 kB"), std::string::npos);
 }
 
+TEST(SoakReport, SaysWhatEachServiceAndAllCostInCpu) {
+  auto r = quiet();
+  r.memory[0].cpu_percent = 9.5;
+  r.memory[0].realtime_cpu_percent = 7.25;
+  r.memory.push_back({"sim", 50000, 50000, 50100, false, 12.0, 11.0});
+  const std::string t = r.to_text();
+  EXPECT_NE(t.find("cpu   9.5 %  rt   7.2 %"), std::string::npos) << t;
+  EXPECT_NE(t.find("cpu  21.5 %  rt  18.2 %"), std::string::npos) << t;  // all of them
+  EXPECT_DOUBLE_EQ(r.to_json()["memory"][1]["cpu_percent"].get<double>(), 12.0);
+}
+
 TEST(SoakReport, AShutOffAFailSafeAGrowingServiceOrAMissingOneFails) {
   auto r = quiet();
   r.shutoffs = 1;
