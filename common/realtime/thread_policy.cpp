@@ -81,6 +81,8 @@ std::string scheduling_of(pid_t tid) {
   if (policy == SCHED_FIFO) out << "SCHED_FIFO " << p.sched_priority;
   else if (policy == SCHED_RR) out << "SCHED_RR " << p.sched_priority;
   else out << "normal";
+  if (policy != SCHED_FIFO && policy != SCHED_RR)
+    if (const int nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid)); nice != 0) out << ", nice " << nice;
   return out.str();
 }
 
@@ -99,7 +101,7 @@ std::string Placement::text() const {
   std::ostringstream t;
   t << thread_class_name(thread_class) << ", ";
   if (realtime) t << "SCHED_FIFO " << priority;
-  else t << "normal scheduling";
+  else t << "normal scheduling" << (nice != 0 ? ", nice " + std::to_string(nice) : std::string());
   t << " on CPU " << cpus;
   if (!note.empty()) t << " (" << note << ")";
   return t.str();
@@ -174,6 +176,10 @@ Placement ThreadPolicy::apply(pid_t tid, ThreadClass thread_class) {
   } else {
     sched_param param{};
     sched_setscheduler(tid, SCHED_OTHER, &param);
+    if (!realtime_disabled_by_environment() && setpriority(PRIO_PROCESS, static_cast<id_t>(tid), kHelperNice) == 0)
+      p.nice = kHelperNice;
+    else
+      p.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
   }
   // Real-time threads on the real-time cores; helpers anywhere (a thread inherits its creator's affinity).
   const std::vector<int>& cpus = p.realtime ? realtime_cpus_ : all_cpus_;

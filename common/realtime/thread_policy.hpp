@@ -29,12 +29,19 @@ enum class ThreadClass { kLoop, kFeed, kHelper };
 const char* thread_class_name(ThreadClass c);  // "loop", "feed", "helper"
 
 inline constexpr int kRealtimePriority = 80;
+// Helpers stay at normal scheduling, but at this nice value where permitted: Fast DDS's discovery and event threads
+// hold locks that the loops take too (a writer's mutex while a new reader is matched), and at nice 0 a busy process
+// beside them could preempt such a holder for tens of ms while the loop waits (seen: a spy joining during a build
+// beside the soak, the targets stopped for 25 ms, the section failed safe). At -10 the scheduler gives a holder
+// about nine tenths of a core against a nice-0 process, so it is through within a slice.
+inline constexpr int kHelperNice = -10;
 
 // What a thread got: for the log and the table.
 struct Placement {
   ThreadClass thread_class = ThreadClass::kHelper;
   bool realtime = false;  // SCHED_FIFO granted
   int priority = 0;       // its SCHED_FIFO priority, 0 when normal
+  int nice = 0;           // a helper's nice value
   std::string cpus;       // its affinity, e.g. "1" or "0-1"
   std::string note;       // why it is not what its class asks for, if it is not
   std::string text() const;  // "loop, SCHED_FIFO 80 on CPU 1" or "loop, normal scheduling (no real-time permission)"

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <sched.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -27,7 +28,7 @@ TEST(CpuList, ParsesRangesAndListsAndRefusesTheRest) {
 TEST(ThreadPolicy, LoopsRunRealTimeOnTheRealTimeCoresAndHelpersAnywhereAtNormalPriority) {
   auto& policy = ThreadPolicy::instance();
   Placement loop, helper;
-  int loop_policy = -1, inherited_policy = -1, helper_policy = -1;
+  int loop_policy = -1, inherited_policy = -1, helper_policy = -1, helper_nice = 0;
   std::thread([&] {
     loop = policy.enter("test-loop", ThreadClass::kLoop);
     loop_policy = sched_getscheduler(tid());
@@ -35,6 +36,7 @@ TEST(ThreadPolicy, LoopsRunRealTimeOnTheRealTimeCoresAndHelpersAnywhereAtNormalP
       inherited_policy = sched_getscheduler(tid());  // a thread inherits its creator's scheduling until placed
       helper = policy.enter("test-helper", ThreadClass::kHelper);
       helper_policy = sched_getscheduler(tid());
+      helper_nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid()));
     }).join();
   }).join();
   if (policy.realtime_permitted()) {
@@ -49,6 +51,11 @@ TEST(ThreadPolicy, LoopsRunRealTimeOnTheRealTimeCoresAndHelpersAnywhereAtNormalP
   }
   EXPECT_FALSE(helper.realtime);
   EXPECT_EQ(helper_policy, SCHED_OTHER);
+  if (policy.realtime_permitted()) {  // normal scheduling, but ahead of an ordinary busy process (kHelperNice)
+    EXPECT_EQ(helper_nice, kHelperNice);
+    EXPECT_EQ(helper.nice, kHelperNice);
+    EXPECT_NE(helper.text().find("normal scheduling, nice -10"), std::string::npos) << helper.text();
+  }
   EXPECT_EQ(helper.cpus, cpu_list_text(policy.all_cpus()));
 }
 
