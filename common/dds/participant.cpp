@@ -1,7 +1,6 @@
 #include "common/dds/participant.hpp"
 
 #include <arpa/inet.h>
-#include <dirent.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -24,6 +23,7 @@
 
 #include "common/dds/section_filter.hpp"
 #include "common/launch/shm_ports.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/dds/type_objects.hpp"
 
 #ifndef MAGFLOOR_SOURCE_ROOT
@@ -87,17 +87,6 @@ eprosima::fastrtps::rtps::Locator_t shared_memory_locator(uint32_t port) {
   eprosima::fastdds::rtps::LocatorList list;
   transport->getDefaultUnicastLocators(list, port);
   return *list.begin();
-}
-
-std::vector<pid_t> own_threads() {
-  std::vector<pid_t> ids;
-  if (DIR* dir = opendir("/proc/self/task")) {
-    while (dirent* e = readdir(dir))
-      if (const long tid = std::strtol(e->d_name, nullptr, 10); tid > 0) ids.push_back(static_cast<pid_t>(tid));
-    closedir(dir);
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
 }
 
 bool has_udp_transport(const fdds::DomainParticipantQos& qos) {
@@ -231,15 +220,16 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description
   }
   // The first stream reader opens the port. Fast DDS starts one receive thread for every port it opens (and says
   // nothing when a shared-memory port cannot be opened because another process has it): no new thread, try the next.
+  fdds::DomainParticipantQos participant_qos;
+  participant_->get_qos(participant_qos);
+  const bool udp = !shared_memory_ && has_udp_transport(participant_qos);
   auto candidate = [&](int attempt) -> std::optional<eprosima::fastrtps::rtps::Locator_t> {
     if (shared_memory_) {
       if (attempt >= kStreamPortAttempts) return std::nullopt;
       return shared_memory_locator(port_block_ + kStreamPort +
                                    static_cast<uint32_t>(attempt) * 4u * mf::launch::kPortBlockStride);
     }
-    fdds::DomainParticipantQos pq;
-    participant_->get_qos(pq);
-    if (attempt >= kUdpStreamPortAttempts || !has_udp_transport(pq)) return std::nullopt;
+    if (!udp || attempt >= kUdpStreamPortAttempts) return std::nullopt;
     const uint32_t port = 7400u + 250u * domain_id_ + kUdpStreamPortOffset + static_cast<uint32_t>(attempt);
     eprosima::fastrtps::rtps::Locator_t any;  // 0.0.0.0: Fast DDS expands it to the profile's interfaces
     any.kind = LOCATOR_KIND_UDPv4;
@@ -253,11 +243,11 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description
     eprosima::fastrtps::rtps::LocatorList_t locators;
     locators.push_back(*locator);
     qos.endpoint().unicast_locator_list = locators;
-    const std::vector<pid_t> before = own_threads();
+    const std::vector<pid_t> before = mf::realtime::own_thread_ids();
     fdds::DataReader* reader = subscriber_->create_datareader(description, qos, listener, mask);
     if (!reader) return nullptr;
     std::vector<pid_t> made;
-    const std::vector<pid_t> after = own_threads();
+    const std::vector<pid_t> after = mf::realtime::own_thread_ids();
     std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(made));
     if (!made.empty()) {
       stream_locators_ = locators;

@@ -4,8 +4,9 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <filesystem>
 #include <string_view>
+
+#include "common/launch/stale_shm.hpp"
 
 namespace mf::launch {
 namespace {
@@ -73,17 +74,9 @@ int reset_abandoned_client_slots(uint32_t domain, const std::string& dir, const 
     const int fd = ::open(ClientSlot::path(domain, slot, dir).c_str(), O_RDWR | O_CLOEXEC);
     if (fd < 0) continue;
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0 && !usable(fd)) {
-      // Fast DDS names a port's files fastrtps_port<N>, with _el/_sl lock files, and its mutex sem.fastrtps_port<N>_mutex.
+      ShmCleanReport removed;
       const uint32_t block = ClientSlot::port_block(domain, slot);
-      std::error_code ec;
-      for (const auto& e : std::filesystem::directory_iterator(shm_dir, ec)) {
-        const std::string name = e.path().filename().string();
-        for (uint32_t p = block; p < block + 4; ++p) {
-          const std::string stem = "fastrtps_port" + std::to_string(p);
-          if (name == stem || name.rfind(stem + "_", 0) == 0 || name == "sem." + stem + "_mutex")
-            std::filesystem::remove(e.path(), ec);
-        }
-      }
+      for (uint32_t port = block; port < block + 4; ++port) remove_shared_memory_port(shm_dir, port, removed);
       if (write_all(fd, kClean)) ++freed;
     }
     ::close(fd);

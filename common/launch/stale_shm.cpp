@@ -37,6 +37,13 @@ void remove_file(const std::string& dir, const std::string& name, ShmCleanReport
 
 }  // namespace
 
+bool remove_shared_memory_port(const std::string& dir, uint64_t port, ShmCleanReport& report) {
+  const std::string base = "fastrtps_port" + std::to_string(port);
+  const size_t before = report.removed.size();
+  for (const std::string& name : {base, base + "_el", base + "_sl", "sem." + base + "_mutex"}) remove_file(dir, name, report);
+  return report.removed.size() > before;
+}
+
 ShmCleanReport clean_stale_shared_memory(const std::string& dir) {
   ShmCleanReport report;
   std::vector<std::string> locks;
@@ -54,10 +61,10 @@ ShmCleanReport clean_stale_shared_memory(const std::string& dir) {
   for (const std::string& name : names) {
     if (name.rfind("fastrtps_port", 0) != 0 || name.find('_', 13) != std::string::npos) continue;
     if (names.count(name + "_el") || names.count(name + "_sl")) continue;
-    const auto owner = shm_port_owner(std::strtoull(name.c_str() + 13, nullptr, 10));
+    const uint64_t port = std::strtoull(name.c_str() + 13, nullptr, 10);
+    const auto owner = shm_port_owner(port);
     if (!owner || ::kill(*owner, 0) == 0 || errno != ESRCH) continue;
-    remove_file(dir, name, report);
-    remove_file(dir, "sem." + name + "_mutex", report);
+    remove_shared_memory_port(dir, port, report);
     ++report.ports_removed;
   }
   for (const std::string& lock : locks) {

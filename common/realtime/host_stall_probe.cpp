@@ -6,13 +6,11 @@
 
 #include <algorithm>
 
+#include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/thread_policy.hpp"
 
 namespace mf::realtime {
 namespace {
-
-int64_t ns_of(const timespec& t) { return static_cast<int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec; }
-timespec timespec_of(int64_t ns) { return {static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)}; }
 
 // The first CPU that carries no loop; the real-time one if the host has no other.
 int quiet_cpu() {
@@ -46,25 +44,18 @@ void HostStallProbe::run() {
   placement_ = std::string(fifo ? "SCHED_FIFO " + std::to_string(kPriority) : "normal scheduling (no real-time permission)") +
                (pinned ? " on CPU " + std::to_string(cpu) : " on any CPU");
   placed_ = true;
-  constexpr int64_t kPeriodNs = 1'000'000;
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  int64_t due = ns_of(now) + kPeriodNs;
+  PeriodicTimer timer(1'000'000);  // the loops' own clock: absolute deadlines, re-anchored after a stall
   while (!stop_.load(std::memory_order_relaxed)) {
-    const timespec t = timespec_of(due);
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr);
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    const int64_t late = ns_of(now) - due;
+    timer.wait_next();
+    const int64_t late = timer.lateness_ns();
     wakeups_.fetch_add(1, std::memory_order_relaxed);
     if (late >= 5'000'000) late_over_5ms_.fetch_add(1, std::memory_order_relaxed);
     if (late > max_late_ns_.load(std::memory_order_relaxed)) {
       timespec wall{};
       clock_gettime(CLOCK_REALTIME, &wall);
       max_late_ns_.store(late, std::memory_order_relaxed);
-      max_late_at_ns_.store(ns_of(wall), std::memory_order_relaxed);
+      max_late_at_ns_.store(static_cast<int64_t>(wall.tv_sec) * 1'000'000'000 + wall.tv_nsec, std::memory_order_relaxed);
     }
-    due += kPeriodNs;
-    if (due < ns_of(now)) due = ns_of(now) + kPeriodNs;  // after a stall: the next period, not a burst of catch-up
   }
 }
 

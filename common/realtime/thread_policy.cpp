@@ -38,7 +38,9 @@ std::vector<int> online_cpus() {
   return cpus;
 }
 
-std::vector<pid_t> thread_ids() {
+}  // namespace
+
+std::vector<pid_t> own_thread_ids() {
   std::vector<pid_t> ids;
   if (DIR* dir = opendir("/proc/self/task")) {
     while (dirent* e = readdir(dir))
@@ -48,6 +50,8 @@ std::vector<pid_t> thread_ids() {
   std::sort(ids.begin(), ids.end());
   return ids;
 }
+
+namespace {
 
 std::string thread_name(pid_t tid) {
   std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/comm");
@@ -205,7 +209,7 @@ Placement ThreadPolicy::place(pid_t tid, const std::string& name, ThreadClass th
 int ThreadPolicy::settle_unplaced() {
   std::lock_guard lock(mutex_);
   std::vector<pid_t> unplaced;
-  for (pid_t tid : thread_ids())
+  for (pid_t tid : own_thread_ids())
     if (std::none_of(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; })) unplaced.push_back(tid);
   int moved = 0;
   for (pid_t tid : unplaced) {
@@ -239,7 +243,7 @@ std::string ThreadPolicy::table() const {
   std::lock_guard lock(mutex_);
   std::ostringstream out;
   out << "tid     name             class   scheduling     cpus";
-  for (pid_t tid : thread_ids()) {
+  for (pid_t tid : own_thread_ids()) {
     const auto it = std::find_if(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; });
     const std::string name = it != known_.end() ? it->name : thread_name(tid);
     const ThreadClass c = it != known_.end() ? it->thread_class : ThreadClass::kHelper;

@@ -47,6 +47,9 @@ struct Placement {
   std::string text() const;  // "loop, SCHED_FIFO 80 on CPU 1" or "loop, normal scheduling (no real-time permission)"
 };
 
+// This process's threads (/proc/self/task), sorted.
+std::vector<pid_t> own_thread_ids();
+
 // The CPUs a list such as "1", "2-3" or "0,2-3" names; empty if the text is not such a list.
 std::vector<int> parse_cpu_list(const std::string& text);
 // "0-1", "1", "0,2".

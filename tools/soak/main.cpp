@@ -102,8 +102,11 @@ class Soak {
                 o_.minutes);
     std::fflush(stdout);
     drain_events();  // the start-up's own events are not the soak's
-    record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.levitating_kb = kb; });
-    sample_cpu_at_start();
+    cpu_start_ns_ = mf::dds::monotonic_ns();
+    record([this](mf::diagnostics::SoakMemory& m, const mf::launch::ProcessSample& s) {
+      m.levitating_kb = s.rss_kb;
+      cpu_at_start_[m.instance] = s;
+    });
     const auto start = std::chrono::steady_clock::now();
     const auto end = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(o_.minutes * 60));
@@ -121,7 +124,7 @@ class Soak {
         next_diagnostics += 60s;
       }
       if (!settled && now - start >= 60s) {
-        record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.settled_kb = kb; });
+        record([](mf::diagnostics::SoakMemory& m, const mf::launch::ProcessSample& s) { m.settled_kb = s.rss_kb; });
         settled = true;
       }
       drain_events();
@@ -135,9 +138,15 @@ class Soak {
     const auto host = witness_.snapshot();
     report_.host = {host.placement, host.wakeups, static_cast<double>(host.max_late_ns) * 1e-6, host.max_late_at_ns,
                     host.late_over_5ms};
-    if (!settled) record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.settled_kb = kb; });
-    record_memory([](mf::diagnostics::SoakMemory& m, int64_t kb) { m.end_kb = kb; });
-    record_cpu();
+    if (!settled) record([](mf::diagnostics::SoakMemory& m, const mf::launch::ProcessSample& s) { m.settled_kb = s.rss_kb; });
+    const int64_t wall_ns = mf::dds::monotonic_ns() - cpu_start_ns_;
+    record([&](mf::diagnostics::SoakMemory& m, const mf::launch::ProcessSample& s) {
+      m.end_kb = s.rss_kb;
+      if (const auto at_start = cpu_at_start_.find(m.instance); at_start != cpu_at_start_.end()) {
+        m.cpu_percent = mf::launch::cpu_percent(at_start->second.cpu_ns, s.cpu_ns, wall_ns);
+        m.realtime_cpu_percent = mf::launch::cpu_percent(at_start->second.realtime_cpu_ns, s.realtime_cpu_ns, wall_ns);
+      }
+    });
     collect_loops();
     drain_events();
     stack_.stop();
@@ -203,7 +212,9 @@ class Soak {
     const bool rec_dropped = WIFEXITED(rec.status) && WEXITSTATUS(rec.status) == 1;
     if (rec_dropped) {
       ++report_.recorder_rounds_with_drops;
-      report_.events.push_back("recorder (not a failure): " + rec.output.substr(rec.output.find("stopped;") == std::string::npos ? 0 : rec.output.find("stopped;"), 400));
+      const size_t summary = rec.output.find("stopped;");
+      report_.events.push_back("recorder (not a failure): " +
+                               rec.output.substr(summary == std::string::npos ? 0 : summary, 400));
     }
     for (const auto* t : {&spy, &rec, &status})
       if (!t->ok() && !(t == &rec && rec_dropped)) {
@@ -222,34 +233,17 @@ class Soak {
     }
   }
 
+  // Samples every service once (memory, CPU) and hands each sample to `set` with its row.
   template <class Set>
-  void record_memory(Set set) {
+  void record(Set set) {
     for (const auto& [name, pid] : pids_) {
       auto it = std::find_if(report_.memory.begin(), report_.memory.end(), [&](const auto& m) { return m.instance == name; });
       if (it == report_.memory.end()) {
         report_.memory.push_back({name});
         it = std::prev(report_.memory.end());
       }
-      if (const auto s = mf::launch::sample_process(pid)) set(*it, s->rss_kb);
+      if (const auto s = mf::launch::sample_process(pid)) set(*it, *s);
       else it->gone = true;
-    }
-  }
-
-  void sample_cpu_at_start() {
-    cpu_start_ns_ = mf::dds::monotonic_ns();
-    for (const auto& [name, pid] : pids_)
-      if (const auto s = mf::launch::sample_process(pid)) cpu_at_start_[name] = *s;
-  }
-  void record_cpu() {
-    const int64_t wall_ns = mf::dds::monotonic_ns() - cpu_start_ns_;
-    for (auto& m : report_.memory) {
-      const auto start = cpu_at_start_.find(m.instance);
-      const auto pid = pids_.find(m.instance);
-      if (start == cpu_at_start_.end() || pid == pids_.end()) continue;
-      if (const auto s = mf::launch::sample_process(pid->second)) {
-        m.cpu_percent = mf::launch::cpu_percent(start->second.cpu_ns, s->cpu_ns, wall_ns);
-        m.realtime_cpu_percent = mf::launch::cpu_percent(start->second.realtime_cpu_ns, s->realtime_cpu_ns, wall_ns);
-      }
     }
   }
 
