@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "common/geometry/euler.hpp"
 
 namespace mf::control {
@@ -44,6 +46,7 @@ void Controller::configure(const ControllerSettings& s, const mf::magnetics::Har
     if (!seen[c.section_id]++) section_ids_.push_back(c.section_id);
   }
   reports_.assign(section_ids_.size(), SectionReport::kUnknown);
+  drives_enabled_.assign(section_ids_.size(), false);
   cycles_since_report_.assign(section_ids_.size(), 0);
   engaged_.assign(section_ids_.size(), false);
   engaged_cycles_.assign(section_ids_.size(), 0);
@@ -62,10 +65,11 @@ void Controller::configure(const ControllerSettings& s, const mf::magnetics::Har
 
 int Controller::section_slot(int id) const { return id >= 0 && id < kMaxSectionId ? slot_of_id_[id] : -1; }
 
-void Controller::set_section_report(int section_id, SectionReport report) {
+void Controller::set_section_report(int section_id, SectionReport report, bool drives_enabled) {
   const int slot = section_slot(section_id);
   if (slot < 0) return;
   reports_[slot] = report;
+  drives_enabled_[slot] = drives_enabled;
   cycles_since_report_[slot] = 0;
 }
 
@@ -87,6 +91,9 @@ std::string Controller::enable_control() {
     case ControllerState::kActive: return "";
     case ControllerState::kDrivesEnabled: break;
   }
+  for (size_t k = 0; k < reports_.size(); ++k)
+    if (reports_[k] == SectionReport::kFault)
+      return fmt::format("section {} still faulted: ctl drives reset first", section_ids_[k]);
   if (!have_reference_) return "no reference from the planner yet";
   if (!have_frame_) return "no pose of the mover yet";
   start_levitation();
@@ -98,6 +105,7 @@ void Controller::start_levitation() {
   derivative_.reset();
   estimator_.reset();
   ki_enabled_ = false;  // resting on the stator with friction (§3.2): integrators of all axes but z off
+  landing_ = false;
   out_.state = ControllerState::kActive;
   out_.shutoff = Shutoff::kNone;
   out_.shutoff_section = -1;
@@ -105,7 +113,28 @@ void Controller::start_levitation() {
 
 std::string Controller::disable_control() {
   if (out_.state == ControllerState::kActive) out_.state = ControllerState::kDrivesEnabled;
+  landing_ = false;
   return "";
+}
+
+std::string Controller::land() {
+  if (out_.state != ControllerState::kActive) return "";
+  if (!landing_) landing_offset_m_ = 0;
+  landing_ = true;
+  return "";
+}
+
+// One cycle of a landing: the z reference sinks by landing_speed; once the mover no longer follows it (it rests on
+// the cover sheet, the reference kLandedGapM below it) or it sank further than any gap, control ends at 0 A from
+// there, which drops the mover by no more than that gap's part it had not yet sunk.
+void Controller::land_step() {
+  constexpr double kLandedGapM = 0.001, kDeepestM = 0.012;
+  landing_offset_m_ = std::max(landing_offset_m_ - s_.landing_speed_m_per_s * s_.period_s, -kDeepestM);
+  out_.reference_used[kZ] += landing_offset_m_;
+  if (out_.measured[kZ] - out_.reference_used[kZ] > kLandedGapM || landing_offset_m_ <= -kDeepestM) {
+    disable_control();
+    out_.landed_now = true;
+  }
 }
 
 std::string Controller::set_ki_enabled(bool on) {
@@ -145,9 +174,21 @@ void Controller::set_estimator_enabled(bool on) {
   s_.estimator_enabled = on;
 }
 
+// What is wrong with an engaged section, in the order an operator must act on it: silence (its host or link),
+// then its own fault or fail-safe, then a section that is fine but no longer drives (its drives switched off under
+// the mover, or a self-test started): each is a current the mover no longer gets.
+Shutoff Controller::section_failure(size_t k, bool silent) const {
+  if (silent) return Shutoff::kSectionSilent;
+  if (reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault) return Shutoff::kSectionFault;
+  if (!drives_enabled_[k] || reports_[k] == SectionReport::kIdle || reports_[k] == SectionReport::kSelfTest)
+    return Shutoff::kSectionNotDriving;
+  return Shutoff::kNone;
+}
+
 void Controller::trip(Shutoff reason, int section) {
   if (out_.state == ControllerState::kShutOff) return;
   out_.state = ControllerState::kShutOff;
+  landing_ = false;
   out_.shutoff = reason;
   out_.shutoff_section = section;
   out_.shutoff_now = true;
@@ -228,6 +269,7 @@ void Controller::allocate(const Vector6& pose) {
 const ControllerOutputs& Controller::update(const ControllerInputs& in) {
   ++out_.cycle;
   out_.shutoff_now = false;
+  out_.landed_now = false;
   out_.reference_refused = false;
 
   // The boundary: a pose that is not finite is no pose; yaw unwrapped (Algorithm 4.2).
@@ -265,6 +307,7 @@ const ControllerOutputs& Controller::update(const ControllerInputs& in) {
     height_known_ = true;
   }
   out_.reference_used[kZ] += reference_height_m_;
+  if (landing_ && out_.state == ControllerState::kActive) land_step();
 
   if (out_.state != ControllerState::kActive) {
     zero_outputs();
@@ -273,9 +316,9 @@ const ControllerOutputs& Controller::update(const ControllerInputs& in) {
   }
   for (size_t k = 0; k < commands_.size(); ++k) {
     const bool silent = cycles_since_report_[k]++ > s_.safety.section_silent_cycles;
-    const bool failed = silent || reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault;
-    if (engaged_[k] && engaged_cycles_[k] > kSectionEngageGraceCycles && failed) {
-      trip(Shutoff::kSectionFault, section_ids_[k]);
+    if (!engaged_[k] || engaged_cycles_[k] <= kSectionEngageGraceCycles) continue;
+    if (const Shutoff why = section_failure(k, silent); why != Shutoff::kNone) {
+      trip(why, section_ids_[k]);
       break;
     }
   }

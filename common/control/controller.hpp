@@ -37,6 +37,7 @@ struct ControllerSettings {
   double period_s = 0.001;
   PidGains gains;                 // Table 4.1
   double fz_bias_n = 62;          // §4.1: the mover's weight
+  double landing_speed_m_per_s = 0.003;  // land(): how fast the z reference sinks
   DerivativeSettings derivative;
   EstimatorSettings estimator;
   bool estimator_enabled = false;
@@ -75,6 +76,7 @@ struct ControllerOutputs {
   int shutoff_section = -1;
   double shutoff_value = 0;
   bool shutoff_now = false;          // the shut-off tripped this cycle (the service posts its event)
+  bool landed_now = false;           // a controlled landing ended this cycle: the mover rests, 0 A
   bool reference_refused = false;    // this cycle's reference was off the stator or not finite: the last one held
   Vector6 reference_used = Vector6::Zero();  // z raised by the coil height
   Vector6 measured = Vector6::Zero();        // gamma unwrapped
@@ -103,14 +105,19 @@ class Controller {
   const ControllerOutputs& update(const ControllerInputs& in);
   const ControllerOutputs& output() const { return out_; }
 
-  // Section reports from the amplifiers (their coil feedback), by section id.
-  void set_section_report(int section_id, SectionReport report);
+  // Section reports from the amplifiers (their coil feedback), by section id; `drives_enabled`: every drive of the
+  // section says operation enabled.
+  void set_section_report(int section_id, SectionReport report, bool drives_enabled = true);
 
   // Commands. Each returns an empty string when done, else why it was refused.
   std::string enable_drives();
   std::string disable_drives();
   std::string enable_control();       // "Simulink Enable": start levitating
   std::string disable_control();      // back to drives enabled, coils to 0 A (an operator shut-off is not latched)
+  // A controlled landing: the z reference sinks until the mover rests on the cover sheet, then disable_control().
+  // Empty when it started, or when nothing levitates (nothing to land).
+  std::string land();
+  bool landing() const { return landing_; }
   std::string set_ki_enabled(bool on);  // the "ki toggle": integrators of all axes but z
   std::string reset();                // "Auto Disable Reset" of a latched shut-off
   // A gain change (kind "kp", "ki" or "kd"), finite and within the configured factors of the installation's gain.
@@ -119,7 +126,9 @@ class Controller {
   void trip(Shutoff reason, int section = -1);  // a shut-off from outside the core (e.g. the operator)
 
  private:
+  Shutoff section_failure(size_t slot, bool silent) const;
   void start_levitation();
+  void land_step();
   void run_pids(const Vector6& x_for_pi, const Vector6& d_error_rate, const Vector6& reference);
   void allocate(const Vector6& pose_for_gamma);
   void plan_sections(bool energise);
@@ -149,7 +158,10 @@ class Controller {
   bool have_frame_ = false;
   int cycles_since_new_frame_ = 0;
   std::vector<int> section_ids_;
+  bool landing_ = false;
+  double landing_offset_m_ = 0;  // the landing's lowering of the z reference so far (negative)
   std::vector<SectionReport> reports_;
+  std::vector<bool> drives_enabled_;
   std::vector<int> cycles_since_report_;  // per section slot; reset by set_section_report
   std::vector<bool> engaged_;
   std::vector<int> engaged_cycles_;  // cycles each section has been engaged without a break

@@ -21,6 +21,7 @@ ControllerSettings controller_settings(const mf::config::Installation& inst, int
   s.gains.ki = axis_values(c.gains().ki());
   s.gains.kd = axis_values(c.gains().kd());
   s.fz_bias_n = c.fz_bias_n();
+  s.landing_speed_m_per_s = c.landing_speed_m_per_s();
   s.derivative.controller_period_s = s.period_s;
   s.derivative.measurement_period_s = c.derivative().measurement_period_s();
   s.derivative.filter_time_constant_s = c.derivative().filter_time_constant_s();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "common/geometry/euler.hpp"
 
 namespace mf::control {
@@ -15,11 +17,29 @@ const char* shutoff_name(Shutoff s) {
     case Shutoff::kCoilsOutOfRange: return "too many active coils outside the model's cz range";
     case Shutoff::kRampLag: return "fell behind the ramp";
     case Shutoff::kPoseInvalid: return "pose invalid or not finite";
-    case Shutoff::kSectionFault: return "a stator section faulted, went fail-safe or stopped reporting";
+    case Shutoff::kSectionFault: return "a stator section under the mover faulted or went fail-safe";
+    case Shutoff::kSectionSilent: return "a stator section under the mover stopped reporting";
+    case Shutoff::kSectionNotDriving: return "a stator section under the mover stopped driving its coils (drives off, idle or self-test)";
     case Shutoff::kOperator: return "disabled by the operator";
     case Shutoff::kAllocation: return "too few coils under the mover to make the wrench";
   }
   return "?";
+}
+
+bool shutoff_names_section(Shutoff s) {
+  return s == Shutoff::kSectionFault || s == Shutoff::kSectionSilent || s == Shutoff::kSectionNotDriving;
+}
+
+std::string shutoff_detail(Shutoff s, double value, int section) {
+  if (shutoff_names_section(s)) return fmt::format("section {}", section);
+  switch (s) {
+    case Shutoff::kPoseStale: return fmt::format("{:g} controller cycles without a new frame", value);
+    case Shutoff::kXyError:
+    case Shutoff::kRampLag: return fmt::format("{:.1f} mm", value * 1e3);
+    case Shutoff::kYawError: return fmt::format("{:.1f} deg", value * 180 / M_PI);
+    case Shutoff::kCoilsOutOfRange: return fmt::format("{:g} coils", value);
+    default: return "";
+  }
 }
 
 int SafetyMonitor::coils_out_of_range(const Vector6& pose, const ActiveCoils& active) const {

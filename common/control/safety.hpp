@@ -2,6 +2,7 @@
 // The automatic shut-offs (thesis §3.4.2), checked every cycle while levitating. The first that trips latches the
 // controller off (every coil to 0 A) until an explicit reset ("Auto Disable Reset").
 #include <cstdint>
+#include <string>
 
 #include "common/control/coil_selection.hpp"
 #include "common/control/types.hpp"
@@ -20,8 +21,15 @@ enum class Shutoff : uint8_t {
   kSectionFault = 7,
   kOperator = 8,
   kAllocation = 9,  // too few coils under the mover to make the wrench (Gamma singular)
+  kSectionSilent = 10,
+  kSectionNotDriving = 11,
 };
 const char* shutoff_name(Shutoff s);
+// A shut-off about one section names it (shutoff_section on mf/controller/status).
+bool shutoff_names_section(Shutoff s);
+// The offending quantity of a shut-off (SafetyVerdict::value) as an operator reads it, with its unit:
+// "20 cycles without a new frame", "31.2 mm", "47.9 deg", "14 coils", "section 3"; "" when there is none.
+std::string shutoff_detail(Shutoff s, double value, int section);
 
 struct SafetySettings {
   int stale_cycles = 5;             // (1): 5 frames, in controller cycles (10 with the 500 Hz lasers)

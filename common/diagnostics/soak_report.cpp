@@ -1,5 +1,6 @@
 #include "common/diagnostics/soak_report.hpp"
 
+#include <algorithm>
 #include <ctime>
 
 #include <fmt/format.h>
@@ -16,7 +17,26 @@ std::string clock_text(int64_t ns) {
   return fmt::format("{:02}:{:02}:{:02}.{:03}", t.tm_hour, t.tm_min, t.tm_sec, (ns / 1'000'000) % 1000);
 }
 
+std::string event_text(const SoakReport& r, const SoakEvent& e) {
+  std::string t = e.at_ns > 0 ? clock_text(e.at_ns) + " " + e.text : e.text;
+  if (const SoakStall* s = r.host_stall_near(e.at_ns))
+    t += fmt::format(" [the host itself stalled {:.1f} ms at {}]", s->late_ms, clock_text(s->at_ns));
+  return t;
+}
+
+constexpr size_t kStallsListed = 20;
+constexpr double kStallListedMs = 10;
+
 }  // namespace
+
+const SoakStall* SoakReport::host_stall_near(int64_t at_ns) const {
+  if (at_ns <= 0) return nullptr;
+  const SoakStall* worst = nullptr;
+  for (const auto& s : host.stalls)
+    if (s.at_ns >= at_ns - 1'000'000'000 && s.at_ns <= at_ns + 100'000'000 && (!worst || s.late_ms > worst->late_ms))
+      worst = &s;
+  return worst;
+}
 
 std::vector<std::string> SoakReport::failures() const {
   std::vector<std::string> f;
@@ -38,7 +58,6 @@ nlohmann::json SoakReport::to_json() const {
                    {"minutes", minutes},
                    {"shutoffs", shutoffs},
                    {"failsafes", failsafes},
-                   {"events", events},
                    {"motions", motions},
                    {"motions_refused", motions_refused},
                    {"diagnostics_rounds", diagnostics_rounds},
@@ -52,8 +71,16 @@ nlohmann::json SoakReport::to_json() const {
                           {"lateness_p50_us", l.lateness_p50_us}, {"lateness_p99_us", l.lateness_p99_us},
                           {"lateness_max_us", l.lateness_max_us}, {"longest_input_gap_ms", l.longest_input_gap_ms},
                           {"lateness_max_at_ns", l.lateness_max_at_ns}, {"longest_input_gap_at_ns", l.longest_input_gap_at_ns}});
+  j["events"] = nlohmann::json::array();
+  for (const auto& e : events) {
+    nlohmann::json je{{"at_ns", e.at_ns}, {"text", e.text}};
+    if (const SoakStall* s = host_stall_near(e.at_ns)) je["host_stall"] = {{"at_ns", s->at_ns}, {"late_ms", s->late_ms}};
+    j["events"].push_back(je);
+  }
   j["host"] = {{"witness", host.witness}, {"wakeups", host.wakeups}, {"max_late_ms", host.max_late_ms},
-               {"max_late_at_ns", host.max_late_at_ns}, {"late_over_5ms", host.late_over_5ms}};
+               {"max_late_at_ns", host.max_late_at_ns}, {"late_over_5ms", host.late_over_5ms},
+               {"stalls", nlohmann::json::array()}};
+  for (const auto& s : host.stalls) j["host"]["stalls"].push_back({{"at_ns", s.at_ns}, {"late_ms", s.late_ms}});
   for (const auto& m : memory)
     j["memory"].push_back({{"instance", m.instance}, {"levitating_kb", m.levitating_kb}, {"settled_kb", m.settled_kb},
                            {"end_kb", m.end_kb}, {"gone", m.gone}, {"cpu_percent", m.cpu_percent},
@@ -78,6 +105,17 @@ std::string SoakReport::to_text() const {
     t += fmt::format("the host itself: a witness thread ({}, beside no loop) woke at most {:.1f} ms late (at {}), {} "
                      "times 5 ms or more in {} wake-ups; a loop stall at that instant is the host's, not the stack's\n",
                      host.witness, host.max_late_ms, clock_text(host.max_late_at_ns), host.late_over_5ms, host.wakeups);
+  std::vector<SoakStall> longest;
+  for (const auto& s : host.stalls)
+    if (s.late_ms >= kStallListedMs) longest.push_back(s);
+  std::sort(longest.begin(), longest.end(), [](const auto& a, const auto& b) { return a.late_ms > b.late_ms; });
+  if (longest.size() > kStallsListed) longest.resize(kStallsListed);
+  std::sort(longest.begin(), longest.end(), [](const auto& a, const auto& b) { return a.at_ns < b.at_ns; });
+  if (!longest.empty()) {
+    t += fmt::format("  its stalls of {:.0f} ms or more{}:", kStallListedMs, longest.size() == kStallsListed ? " (the longest)" : "");
+    for (const auto& s : longest) t += fmt::format(" {} {:.1f} ms,", clock_text(s.at_ns), s.late_ms);
+    t.back() = '\n';
+  }
   t += "resident memory, kB (levitating / after the first minute / end), and CPU (% of one core, real-time part):\n";
   double cpu = 0, realtime = 0;
   for (const auto& m : memory) {
@@ -88,7 +126,7 @@ std::string SoakReport::to_text() const {
     realtime += m.realtime_cpu_percent;
   }
   if (!memory.empty()) t += fmt::format("  {:<16} {:>36}   cpu {:5.1f} %  rt {:5.1f} %\n", "all", "", cpu, realtime);
-  for (const auto& e : events) t += "  event: " + e + "\n";
+  for (const auto& e : events) t += "  event: " + event_text(*this, e) + "\n";
   const auto f = failures();
   if (f.empty()) t += "PASSED\n";
   for (const auto& line : f) t += "FAILED: " + line + "\n";

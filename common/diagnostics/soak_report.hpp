@@ -31,6 +31,11 @@ struct SoakMemory {
   double realtime_cpu_percent = 0;  // the part its SCHED_FIFO threads ran
 };
 
+struct SoakStall {
+  int64_t at_ns = 0;  // CLOCK_REALTIME of the witness's late wake-up
+  double late_ms = 0;
+};
+
 // The host's own stalls, as a witness thread beside no loop saw them (common/realtime/host_stall_probe.hpp).
 struct SoakHost {
   std::string witness;          // how the witness ran, e.g. "SCHED_FIFO 90 on CPU 0"
@@ -38,13 +43,19 @@ struct SoakHost {
   double max_late_ms = 0;
   int64_t max_late_at_ns = 0;   // CLOCK_REALTIME
   uint64_t late_over_5ms = 0;
+  std::vector<SoakStall> stalls;  // each wake-up 5 ms or more late, oldest first
+};
+
+struct SoakEvent {
+  int64_t at_ns = 0;  // CLOCK_REALTIME when it was raised; 0: not known
+  std::string text;
 };
 
 struct SoakReport {
   std::string installation;
   double minutes = 0;
   int shutoffs = 0, failsafes = 0;
-  std::vector<std::string> events;  // their texts
+  std::vector<SoakEvent> events;    // shut-offs, fail-safes, failed diagnostics, the stack's end
   int motions = 0, motions_refused = 0;
   int diagnostics_rounds = 0, diagnostics_failed = 0;
   int recorder_rounds_with_drops = 0;  // the recorder's own readers missed samples (reported, not failed)
@@ -53,6 +64,9 @@ struct SoakReport {
   std::vector<SoakMemory> memory;
   SoakHost host;
 
+  // The host's longest stall from 1 s before `at_ns` to 100 ms after (a shut-off it caused is raised within a
+  // few cycles of the host's return); nullptr if the witness saw none 5 ms or longer.
+  const SoakStall* host_stall_near(int64_t at_ns) const;
   // Why it failed, one line each; empty when it passed.
   std::vector<std::string> failures() const;
   nlohmann::json to_json() const;

@@ -1,2 +1,2 @@
-magfloor_library(magfloor_drive SOURCES current_loop.cpp cia402.cpp sim_backend.cpp self_test.cpp section_controller.cpp supply.cpp from_config.cpp feedback_schedule.cpp DEPS magfloor_config_proto)
-magfloor_gtest(drive_test SOURCES tests/current_loop_test.cpp tests/sim_backend_test.cpp tests/self_test_test.cpp tests/section_controller_test.cpp tests/feedback_schedule_test.cpp DEPS magfloor_drive Eigen3::Eigen)
+magfloor_library(magfloor_drive SOURCES current_loop.cpp cia402.cpp sim_backend.cpp self_test.cpp section_controller.cpp supply.cpp from_config.cpp feedback_schedule.cpp command_guard.cpp DEPS magfloor_config_proto fmt::fmt)
+magfloor_gtest(drive_test SOURCES tests/current_loop_test.cpp tests/sim_backend_test.cpp tests/self_test_test.cpp tests/section_controller_test.cpp tests/feedback_schedule_test.cpp tests/command_guard_test.cpp DEPS magfloor_drive Eigen3::Eigen)

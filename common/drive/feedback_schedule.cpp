@@ -16,6 +16,7 @@ FeedbackDecision FeedbackSchedule::next(uint64_t cycle, int64_t now_ns, const Se
       flowing = flowing || std::abs(static_cast<double>(fb[d].actual_ticks[o]) / ticks_per_a) >= kRestingCurrentA;
   }
   const bool busy = out.state == SectionState::kActive || out.state == SectionState::kSelfTest || flowing;
+  carrying_ = out.state == SectionState::kActive && flowing;
   settled_cycles_ = busy || changed ? 0 : settled_cycles_ + 1;
 
   FeedbackDecision d;

@@ -30,6 +30,8 @@ class FeedbackSchedule {
   // The section rests: no targets followed, no self-test, every coil at 0 A, no state change for the last
   // kSettledCycles cycles. The fieldbus of a backend that allows it may then cycle slowly (SectionBackend::idle_cycle_s).
   bool resting() const { return settled_cycles_ >= kSettledCycles; }
+  // The section follows targets and current flows in a coil: it holds a mover up (command_guard.hpp).
+  bool carrying() const { return carrying_; }
   static constexpr int kSettledCycles = 20;
 
  private:
@@ -38,6 +40,7 @@ class FeedbackSchedule {
   int64_t last_report_ns_ = 0;
   int64_t last_publish_ns_ = 0;
   int settled_cycles_ = 0;
+  bool carrying_ = false;
 };
 
 }  // namespace mf::drive

@@ -49,14 +49,33 @@ void HostStallProbe::run() {
     timer.wait_next();
     const int64_t late = timer.lateness_ns();
     wakeups_.fetch_add(1, std::memory_order_relaxed);
-    if (late >= 5'000'000) late_over_5ms_.fetch_add(1, std::memory_order_relaxed);
+    if (late < 5'000'000 && late <= max_late_ns_.load(std::memory_order_relaxed)) continue;
+    timespec wall{};
+    clock_gettime(CLOCK_REALTIME, &wall);
+    const int64_t at_ns = static_cast<int64_t>(wall.tv_sec) * 1'000'000'000 + wall.tv_nsec;
+    if (late >= 5'000'000) {
+      late_over_5ms_.fetch_add(1, std::memory_order_relaxed);
+      keep(at_ns, late);
+    }
     if (late > max_late_ns_.load(std::memory_order_relaxed)) {
-      timespec wall{};
-      clock_gettime(CLOCK_REALTIME, &wall);
       max_late_ns_.store(late, std::memory_order_relaxed);
-      max_late_at_ns_.store(static_cast<int64_t>(wall.tv_sec) * 1'000'000'000 + wall.tv_nsec, std::memory_order_relaxed);
+      max_late_at_ns_.store(at_ns, std::memory_order_relaxed);
     }
   }
+}
+
+void HostStallProbe::keep(int64_t at_ns, int64_t late_ns) {
+  std::unique_lock lock(stalls_mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) return;
+  // The wake-up after a stall's is late by the same stall less a period (the timer catches up one cycle): one stall.
+  if (stalls_kept_ > 0) {
+    HostStall& last = stalls_[(stalls_kept_ - 1) % kKeptStalls];
+    if (at_ns - last.at_ns < 2'000'000) {
+      last.late_ns = std::max(last.late_ns, late_ns);
+      return;
+    }
+  }
+  stalls_[stalls_kept_++ % kKeptStalls] = {at_ns, late_ns};
 }
 
 HostStallSnapshot HostStallProbe::snapshot() const {
@@ -66,6 +85,9 @@ HostStallSnapshot HostStallProbe::snapshot() const {
   s.max_late_at_ns = max_late_at_ns_.load();
   s.late_over_5ms = late_over_5ms_.load();
   s.placement = placement_;
+  std::lock_guard lock(stalls_mutex_);
+  const uint64_t first = stalls_kept_ > kKeptStalls ? stalls_kept_ - kKeptStalls : 0;
+  for (uint64_t i = first; i < stalls_kept_; ++i) s.stalls.push_back(stalls_[i % kKeptStalls]);
   return s;
 }
 

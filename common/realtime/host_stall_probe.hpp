@@ -3,12 +3,20 @@
 // that carries no loop, at a SCHED_FIFO priority above the loops', and keeps how late it woke. Nothing of MagFloor
 // can delay it there, so when it wakes 24 ms late at the same instant as the loops, the host stopped (a virtual
 // machine's vCPUs paused, a kernel stall), not the stack. magfloor-soak runs one beside the installation it holds.
+#include <array>
 #include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace mf::realtime {
+
+struct HostStall {
+  int64_t at_ns = 0;    // CLOCK_REALTIME of the late wake-up
+  int64_t late_ns = 0;  // how late it woke
+};
 
 struct HostStallSnapshot {
   uint64_t wakeups = 0;
@@ -16,11 +24,13 @@ struct HostStallSnapshot {
   int64_t max_late_at_ns = 0;   // CLOCK_REALTIME of that wake-up; 0: none yet
   uint64_t late_over_5ms = 0;   // wake-ups 5 ms or more late
   std::string placement;        // "SCHED_FIFO 90 on CPU 0", or why it got less
+  std::vector<HostStall> stalls;  // the wake-ups 5 ms or more late, oldest first (the last kKeptStalls)
 };
 
 class HostStallProbe {
  public:
   static constexpr int kPriority = 90;  // above kRealtimePriority: nothing of the stack preempts it
+  static constexpr int kKeptStalls = 512;
   HostStallProbe();                      // starts the thread
   ~HostStallProbe();
   HostStallProbe(const HostStallProbe&) = delete;
@@ -29,9 +39,14 @@ class HostStallProbe {
 
  private:
   void run();
+  void keep(int64_t at_ns, int64_t late_ns);
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> wakeups_{0}, late_over_5ms_{0};
   std::atomic<int64_t> max_late_ns_{0}, max_late_at_ns_{0};
+  // The witness only tries the lock (a snapshot holds it for a copy): a stall it could not keep is still counted.
+  mutable std::mutex stalls_mutex_;
+  std::array<HostStall, kKeptStalls> stalls_{};
+  uint64_t stalls_kept_ = 0;
   std::string placement_;
   std::atomic<bool> placed_{false};
   std::thread thread_;

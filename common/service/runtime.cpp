@@ -2,6 +2,7 @@
 
 #include "common/dds/reply_cache.hpp"
 
+#include "common/realtime/shared_memory_prefault.hpp"
 #include "common/realtime/thread_policy.hpp"
 
 #include <pthread.h>
@@ -99,6 +100,9 @@ struct Runtime::Impl {
   std::vector<std::unique_ptr<Loop>> loops;
   std::unique_ptr<mf::dds::Writer<mf::msg::LoopReportPubSubType>> loop_writer;
   int64_t next_loop_report_ns = 0;
+  mf::realtime::SharedMemoryPrefault shm_prefault;
+  int64_t next_prefault_ns = 0;
+  bool prefault_logged = false;
 };
 
 namespace {
@@ -110,6 +114,22 @@ int64_t resident_kb() {
     std::fclose(f);
   }
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Once a second, on the command thread: the shared-memory segments of peers that came since, faulted in whole
+// (common/realtime/shared_memory_prefault.hpp), so that resident memory does not creep up for hours.
+void prefault_shared_memory(Runtime::Impl& impl) {
+  const int64_t now = mf::dds::monotonic_ns();
+  if (now < impl.next_prefault_ns) return;
+  impl.next_prefault_ns = now + 1'000'000'000;
+  const auto r = impl.shm_prefault.run();
+  if (r.failed && !impl.prefault_logged)
+    spdlog::warn("shared memory: {} segments could not be faulted in (madvise MADV_POPULATE_READ, Linux 5.14): they "
+                 "fault in as they are used", r.failed);
+  else if (r.mappings && !impl.prefault_logged)
+    spdlog::info("shared memory: {} segments faulted in ({:.1f} MB), and each new peer's as it comes", r.mappings,
+                 static_cast<double>(r.bytes) / (1 << 20));
+  impl.prefault_logged = impl.prefault_logged || r.failed || r.mappings;
 }
 
 // Once a second, on the command thread: every loop's lateness (since start and over the last second).
@@ -323,6 +343,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
         spdlog::info("threads:\n{}", mf::realtime::ThreadPolicy::instance().table());
       }
       report_loops(impl, self->instance_);
+      prefault_shared_memory(impl);
       self->participant().check_deadlines(mf::dds::monotonic_ns());
       if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(kDeadlineCheckMs))) continue;
       while (impl.command_reader->take(cmd)) {

@@ -114,7 +114,7 @@ std::string not_levitating_reason(const ControllerStateView& v) {
     case S::kShutOff: {
       std::string why = std::string("the mover is not levitating: its controller shut off (") +
                         mf::control::shutoff_name(v.shutoff);
-      if (v.shutoff == mf::control::Shutoff::kSectionFault) why += ", section " + std::to_string(v.shutoff_section);
+      if (mf::control::shutoff_names_section(v.shutoff)) why += ", section " + std::to_string(v.shutoff_section);
       return why + "); ctl reset, then ctl enable";
     }
   }

@@ -45,7 +45,10 @@ const char* shutoff_reason_name(uint8_t reason) {
     case mf::msg::SHUTOFF_RAMP_LAG: return "ramp-lag";
     case mf::msg::SHUTOFF_POSE_INVALID: return "pose-invalid";
     case mf::msg::SHUTOFF_SECTION_FAULT: return "section-fault";
+    case mf::msg::SHUTOFF_SECTION_SILENT: return "section-silent";
+    case mf::msg::SHUTOFF_SECTION_NOT_DRIVING: return "section-not-driving";
     case mf::msg::SHUTOFF_OPERATOR: return "operator";
+    case mf::msg::SHUTOFF_ALLOCATION: return "allocation";
     default: return "unknown";
   }
 }

@@ -17,6 +17,7 @@
 #include "common/dds/latest_sample.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/drive/command_guard.hpp"
 #include "common/drive/feedback_schedule.hpp"
 #include "common/drive/from_config.hpp"
 #include "common/realtime/periodic_timer.hpp"
@@ -116,6 +117,10 @@ class AmplifierService {
  private:
   mf::service::CommandResult on_command(const mf::msg::Command& c) {
     if (c.section_id() >= 0 && c.section_id() != setup_.section.section_id) return {false, "not this section"};
+    if (const auto why = guard_.refusal(section_command(c.kind()), setup_.section.section_id); !why.empty()) {
+      spdlog::warn("{}", why);
+      return {false, why};
+    }
     switch (c.kind()) {
       case mf::msg::CMD_DRIVER_ENABLE:
         drives_on_ = true;
@@ -156,6 +161,17 @@ class AmplifierService {
         return {true, "injected"};
       }
       default: return {false, "the amplifier does not handle this command"};
+    }
+  }
+
+  static md::SectionCommand section_command(mf::msg::CommandKind kind) {
+    switch (kind) {
+      case mf::msg::CMD_DRIVER_DISABLE: return md::SectionCommand::kDrivesOff;
+      case mf::msg::CMD_RESET: return md::SectionCommand::kFaultReset;
+      case mf::msg::CMD_SELF_TEST: return md::SectionCommand::kSelfTest;
+      case mf::msg::CMD_SIM_FAULT: return md::SectionCommand::kInjectFault;
+      case mf::msg::CMD_DRIVER_ENABLE: return md::SectionCommand::kDrivesOn;
+      default: return md::SectionCommand::kOther;
     }
   }
 
@@ -224,6 +240,7 @@ class AmplifierService {
       // Feedback at 1 kHz while current flows (every other cycle), only the section reports while it rests, a state
       // change at once (common/drive/feedback_schedule.hpp).
       const auto decision = schedule.next(++cycle, in.now_ns, out, fb.data(), drives, setup_.section.ticks_per_a);
+      guard_.set_carrying(schedule.carrying());
       if (decision.publish) {
         mf::translate::to_coil_feedback(setup_.section, out, fb.data(), cycle, sent_ns, mf::dds::wall_ns(), own_current,
                                         decision.report, outbox_.write_slot());
@@ -312,6 +329,7 @@ class AmplifierService {
   mf::dds::ContentFilter filter_;
   // Before the readers: their receive threads use these from the first sample on.
   mf::realtime::Wakeup wake_;
+  md::CommandGuard guard_;
   std::atomic<bool> resting_{false}, inject_pending_{false}, report_pending_{false};
   mf::dds::LatestSample<mf::msg::CoilTargetsPubSubType> targets_;
   mf::dds::Reader<mf::msg::ControllerStatePubSubType> controller_;

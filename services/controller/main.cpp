@@ -40,7 +40,7 @@ namespace {
 // An operation on the core that the 1 kHz thread carries out; the asking thread waits for its verdict (empty:
 // done, else why not).
 struct Request {
-  enum Kind { kEnableDrives, kDisableDrives, kEnableControl, kDisableControl, kKi, kReset, kGain, kEstimator } kind;
+  enum Kind { kEnableDrives, kDisableDrives, kEnableControl, kDisableControl, kLand, kKi, kReset, kGain, kEstimator } kind;
   bool on = false;
   std::string gain;
   int axis = 0;
@@ -65,7 +65,7 @@ class ControllerService {
         reference_filter_(mf::dds::mover_filter(mf::dds::kReferenceTopic, mover_id_)),
         poses_(rt.participant(), mf::dds::kPoseTopic, &rt.events(), &pose_filter_, [this] { pose_arrived_.post(); }),
         references_(rt.participant(), mf::dds::kReferenceTopic, &rt.events(), &reference_filter_),
-        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events(), &report_filter_),
+        feedback_(rt.participant(), mf::dds::kSectionReportsTopic, &rt.events(), &report_filter_),
         targets_(rt.participant(), mf::dds::kCoilTargetsTopic, &rt.events()),
         status_(rt.participant(), mf::dds::kControllerStatusTopic, &rt.events()),
         state_writer_(rt.participant(), mf::dds::kControllerStateTopic, &rt.events()),
@@ -152,6 +152,7 @@ class ControllerService {
         return {true, "drives disabled"};
       case mf::msg::CMD_CONTROL_ENABLE: return result(ask(Request::kEnableControl), "levitating");
       case mf::msg::CMD_CONTROL_DISABLE: return result(ask(Request::kDisableControl), "control disabled: 0 A");
+      case mf::msg::CMD_LAND: return land();
       case mf::msg::CMD_KI_TOGGLE: {
         const bool on = text != "off";
         return result(ask(Request::kKi, on), on ? "integrators on in every axis" : "integrators off except z");
@@ -160,6 +161,19 @@ class ControllerService {
       case mf::msg::CMD_SET_PARAMETER: return set_parameter(text, c.values()[0]);
       default: return {false, "the controller does not handle this command"};
     }
+  }
+
+  // A controlled landing (Controller::land): answered once the mover rests at 0 A, the drives still on.
+  mf::service::CommandResult land() {
+    if (state_ != static_cast<int>(mc::ControllerState::kActive)) return {true, "not levitating: nothing to land"};
+    if (auto why = ask(Request::kLand); !why.empty()) return {false, why};
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(8);
+    while (state_ == static_cast<int>(mc::ControllerState::kActive) && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (state_ == static_cast<int>(mc::ControllerState::kShutOff))
+      return {false, "shut off while landing (ctl events says why)"};
+    if (state_ == static_cast<int>(mc::ControllerState::kActive)) return {false, "still levitating 8 s after the landing began"};
+    return {true, "landed: the mover rests, 0 A, drives on"};
   }
 
   mf::service::CommandResult set_parameter(const std::string& path, double value) {
@@ -194,6 +208,7 @@ class ControllerService {
       case Request::kDisableDrives: v = core_.disable_drives(); break;
       case Request::kEnableControl: v = core_.enable_control(); break;
       case Request::kDisableControl: v = core_.disable_control(); break;
+      case Request::kLand: v = core_.land(); break;
       case Request::kKi: v = core_.set_ki_enabled(r.on); break;
       case Request::kReset: v = core_.reset(); break;
       case Request::kGain: v = core_.set_gain(r.gain, r.axis, r.value); break;
@@ -235,12 +250,12 @@ class ControllerService {
       const int id = feedback_msg_.section_id();
       const int slot = id < static_cast<int>(slot_of_.size()) ? slot_of_[id] : -1;
       if (slot < 0) continue;
-      core_.set_section_report(id, mf::translate::section_report(feedback_msg_));
       seen_[slot] = true;
       bool all_on = feedback_msg_.drive_count() >= sections_[slot].drives;
       for (int d = 0; d < sections_[slot].drives && all_on; ++d)
         all_on = feedback_msg_.drive_state()[d] == mf::msg::DRIVE_OPERATION_ENABLED;
       drives_on_[slot] = all_on;
+      core_.set_section_report(id, mf::translate::section_report(feedback_msg_), all_on);
     }
   }
 
@@ -350,8 +365,8 @@ class ControllerService {
     e.mover_id = mover_id_;
     e.section_id = shutoff_section_;
     e.text = fmt::format("mover {} shut off, every coil at 0 A: {}", mover_id_, mc::shutoff_name(reason));
-    if (reason == mc::Shutoff::kSectionFault) e.text += fmt::format(" (section {})", shutoff_section_.load());
-    else if (shutoff_value_ != 0) e.text += fmt::format(" ({:g})", shutoff_value_.load());
+    if (const auto detail = mc::shutoff_detail(reason, shutoff_value_.load(), shutoff_section_.load()); !detail.empty())
+      e.text += " (" + detail + ")";
     e.text += "; reset to levitate again";
     spdlog::error("{}", e.text);
     rt_.events().post(e);

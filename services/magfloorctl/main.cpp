@@ -273,6 +273,19 @@ int send_to_amplifiers(const Options& o, uint32_t domain, int section, mf::msg::
   return send_command(o, domain, "amplifier", section, expected, kind, mf::planner::Vector6::Zero(), {}, text);
 }
 
+// Every mover of the installation set down by its controller (CMD_LAND), before a command that de-energises
+// sections: the amplifiers refuse those while they carry a mover (common/drive/command_guard.hpp).
+int land_movers(const Options& o, uint32_t domain) {
+  Options all = o;
+  all.mover = -1;
+  all.timeout_s = std::max(o.timeout_s, 12.0);
+  const auto file = o.config_file.empty()
+                        ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
+                        : o.config_file;
+  const int movers = mf::config::load_installation_file(file).movers_size();
+  return send_command(all, domain, "controller", -1, movers, mf::msg::CMD_LAND, mf::planner::Vector6::Zero(), {}, "");
+}
+
 std::string absolute(const std::string& file) { return std::filesystem::absolute(file).string(); }
 
 int cmd_goal(const Options& o, uint32_t domain) {
@@ -389,8 +402,14 @@ int main(int argc, char** argv) {
   auto* drives = app.add_subcommand("drives", "the amplifiers' drives: drives on | off | reset [--section K]");
   drives->add_option("action", drives_action, "on, off or reset")->required()->check(CLI::IsMember({"on", "off", "reset"}));
   drives->add_option("--section", section, "one section (default: all)");
-  auto* selftest = app.add_subcommand("selftest", "the automated amplifier test of §3.4.1 [--section K]");
+  bool land_first = false;
+  drives->add_flag("--land", land_first, "set every levitating mover down first (off and reset are refused while a "
+                                         "section carries one)");
+  auto* selftest = app.add_subcommand("selftest", "the automated amplifier test of §3.4.1 [--section K] [--land]");
   selftest->add_option("--section", section, "one section (default: all)");
+  selftest->add_flag("--land", land_first, "set every levitating mover down first (refused while a section carries one)");
+  auto* land = app.add_subcommand("land", "set the mover of --mover down gently (z lowered until it rests), then 0 A; "
+                                          "the drives stay on");
   auto* simfault = app.add_subcommand("simfault", "inject a drive fault into the simulation: simfault --section K DRIVE KIND");
   simfault->add_option("--section", section, "section")->required();
   simfault->add_option("args", o.words, "drive number and fault: open-output1, open-output2, swapped-outputs, "
@@ -431,6 +450,13 @@ int main(int argc, char** argv) {
     if (*play) return cmd_play(o, domain, false);
     if (*learn) return cmd_play(o, domain, true);
     if (*stop) return send_to_planner(o, domain, mf::msg::CMD_STOP, mf::planner::Vector6::Zero(), {}, "");
+    if (land_first && (*drives || *selftest))
+      if (const int landed = land_movers(o, domain); landed != 0) return landed;
+    if (*land) {
+      Options longer = o;
+      longer.timeout_s = std::max(o.timeout_s, 12.0);
+      return send_command(longer, domain, "controller", -1, 1, mf::msg::CMD_LAND, mf::planner::Vector6::Zero(), {}, "");
+    }
     if (*drives) {
       const auto kind = drives_action == "on" ? mf::msg::CMD_DRIVER_ENABLE
                         : drives_action == "off" ? mf::msg::CMD_DRIVER_DISABLE

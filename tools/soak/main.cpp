@@ -129,7 +129,7 @@ class Soak {
       }
       drain_events();
       if (!stack_.running()) {
-        report_.events.push_back("the installation stopped: " + stack_.output().substr(stack_.output().size() > 2000 ? stack_.output().size() - 2000 : 0));
+        report_.events.push_back({mf::dds::wall_ns(), "the installation stopped: " + stack_.output().substr(stack_.output().size() > 2000 ? stack_.output().size() - 2000 : 0)});
         break;
       }
       std::this_thread::sleep_for(200ms);
@@ -137,8 +137,13 @@ class Soak {
     report_.minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60;
     const auto host = witness_.snapshot();
     report_.host = {host.placement, host.wakeups, static_cast<double>(host.max_late_ns) * 1e-6, host.max_late_at_ns,
-                    host.late_over_5ms};
+                    host.late_over_5ms, {}};
+    for (const auto& stall : host.stalls)
+      report_.host.stalls.push_back({stall.at_ns, static_cast<double>(stall.late_ns) * 1e-6});
     if (!settled) record([](mf::diagnostics::SoakMemory& m, const mf::launch::ProcessSample& s) { m.settled_kb = s.rss_kb; });
+    // A client's shared-memory segment stays mapped (and faulted in) in each service it spoke to until Fast DDS's
+    // segment watchdog sees the client gone: the last round's are let go before the end is measured.
+    std::this_thread::sleep_for(5s);
     const int64_t wall_ns = mf::dds::monotonic_ns() - cpu_start_ns_;
     record([&](mf::diagnostics::SoakMemory& m, const mf::launch::ProcessSample& s) {
       m.end_kb = s.rss_kb;
@@ -192,7 +197,7 @@ class Soak {
     ++report_.motions;
     if (!r.ok()) {
       ++report_.motions_refused;
-      report_.events.push_back(fmt::format("ctl {} {}: {}", words[0], words[1], r.output));
+      report_.events.push_back({mf::dds::wall_ns(), fmt::format("ctl {} {}: {}", words[0], words[1], r.output)});
     }
   }
 
@@ -213,13 +218,13 @@ class Soak {
     if (rec_dropped) {
       ++report_.recorder_rounds_with_drops;
       const size_t summary = rec.output.find("stopped;");
-      report_.events.push_back("recorder (not a failure): " +
-                               rec.output.substr(summary == std::string::npos ? 0 : summary, 400));
+      report_.events.push_back({mf::dds::wall_ns(), "recorder (not a failure): " +
+                                                        rec.output.substr(summary == std::string::npos ? 0 : summary, 400)});
     }
     for (const auto* t : {&spy, &rec, &status})
       if (!t->ok() && !(t == &rec && rec_dropped)) {
         ++report_.diagnostics_failed;
-        report_.events.push_back("diagnostics: " + t->output.substr(0, 500));
+        report_.events.push_back({mf::dds::wall_ns(), "diagnostics: " + t->output.substr(0, 500)});
       }
   }
 
@@ -229,7 +234,7 @@ class Soak {
       if (e.kind() == mf::msg::EVENT_SHUTOFF) ++report_.shutoffs;
       else if (e.kind() == mf::msg::EVENT_FAILSAFE) ++report_.failsafes;
       else continue;
-      report_.events.push_back(e.source().to_string() + ": " + e.text().to_string());
+      report_.events.push_back({e.stamp().published_ns(), e.source().to_string() + ": " + e.text().to_string()});
     }
   }
 

@@ -168,9 +168,50 @@ TEST_F(ControllerTest, AnEngagedSectionThatStopsReportingShutsOffNamingIt) {
   for (int i = 0; i < settings_.safety.section_silent_cycles; ++i)
     ASSERT_EQ(step(false).shutoff, Shutoff::kNone) << "cycle " << i;  // a late report is not yet a failure
   const auto& o = step(false);
-  EXPECT_EQ(o.shutoff, Shutoff::kSectionFault);
+  EXPECT_EQ(o.shutoff, Shutoff::kSectionSilent) << "silence is not a fault of the section";
   EXPECT_EQ(o.shutoff_section, 0);
   EXPECT_EQ(o.state, ControllerState::kShutOff);
+}
+
+// Drives switched off under the mover (ctl drives off, a drive's own enable lost) or a section that went idle or
+// into its self-test: the controller must not go on reporting "active" while the mover falls.
+TEST_F(ControllerTest, AnEngagedSectionThatStopsDrivingShutsOffSayingSo) {
+  for (const auto how : {0, 1, 2}) {
+    load("prototype64-camera");
+    c_ = Controller();
+    c_.configure(settings_, &testing::harmonic_model(), &map_);
+    section_report_ = SectionReport::kActive;
+    levitate();
+    for (int i = 0; i < 2 * kSectionEngageGraceCycles; ++i) ASSERT_EQ(step().shutoff, Shutoff::kNone);
+    ++in_.frame;
+    if (how == 0) c_.set_section_report(0, SectionReport::kActive, false);
+    if (how == 1) c_.set_section_report(0, SectionReport::kIdle, true);
+    if (how == 2) c_.set_section_report(0, SectionReport::kSelfTest, true);
+    const auto& o = c_.update(in_);
+    EXPECT_EQ(o.shutoff, Shutoff::kSectionNotDriving) << "case " << how;
+    EXPECT_EQ(o.shutoff_section, 0);
+    EXPECT_EQ(shutoff_detail(o.shutoff, 0, o.shutoff_section), "section 0");
+  }
+}
+
+TEST_F(ControllerTest, EnableNamesAFaultedSectionAndTheCommandThatClearsIt) {
+  step();
+  section_report_ = SectionReport::kFault;
+  step();
+  ASSERT_EQ(c_.enable_drives(), "");
+  EXPECT_EQ(c_.enable_control(), "section 0 still faulted: ctl drives reset first");
+  section_report_ = SectionReport::kIdle;
+  step();
+  EXPECT_EQ(c_.enable_control(), "");
+}
+
+TEST(ShutoffDetail, SaysTheOffendingQuantityWithItsUnit) {
+  EXPECT_EQ(shutoff_detail(Shutoff::kPoseStale, 20, -1), "20 controller cycles without a new frame");
+  EXPECT_EQ(shutoff_detail(Shutoff::kXyError, 0.0312, -1), "31.2 mm");
+  EXPECT_EQ(shutoff_detail(Shutoff::kYawError, 0.835968, -1), "47.9 deg");
+  EXPECT_EQ(shutoff_detail(Shutoff::kCoilsOutOfRange, 14, -1), "14 coils");
+  EXPECT_EQ(shutoff_detail(Shutoff::kSectionSilent, 0, 3), "section 3");
+  EXPECT_EQ(shutoff_detail(Shutoff::kOperator, 0, -1), "");
 }
 
 TEST_F(ControllerTest, TooHighIsCoilsOutOfRange) {

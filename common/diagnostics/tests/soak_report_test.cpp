@@ -55,13 +55,37 @@ TEST(SoakReport, AShutOffAFailSafeAGrowingServiceOrAMissingOneFails) {
 TEST(SoakReport, SaysHowLateTheHostsOwnWitnessWoke) {
   auto r = quiet();
   EXPECT_EQ(r.to_text().find("the host itself"), std::string::npos);
-  r.host = {"SCHED_FIFO 90 on CPU 0", 3'600'000, 24.1, 1'797'320'384'622'000'000, 7};
+  r.host = {"SCHED_FIFO 90 on CPU 0", 3'600'000, 24.1, 1'797'320'384'622'000'000, 7, {}};
   const std::string t = r.to_text();
   EXPECT_NE(t.find("witness thread (SCHED_FIFO 90 on CPU 0, beside no loop) woke at most 24.1 ms late"),
             std::string::npos) << t;
   EXPECT_NE(t.find("7 times 5 ms or more in 3600000 wake-ups"), std::string::npos) << t;
   EXPECT_DOUBLE_EQ(r.to_json()["host"]["max_late_ms"].get<double>(), 24.1);
   EXPECT_TRUE(r.failures().empty()) << "the host's stall alone fails nothing";
+}
+
+// A shut-off raised just after the host itself stalled says so, with the stall's length; one far from any stall
+// does not. The stalls of 10 ms or more are listed.
+TEST(SoakReport, TiesAShutOffToTheHostStallJustBeforeIt) {
+  auto r = quiet();
+  const int64_t t0 = 1'797'320'384'000'000'000;
+  r.host = {"SCHED_FIFO 90 on CPU 0", 100'000, 31.5, t0, 3, {{t0 - 5'000'000'000, 6.0}, {t0, 31.5}, {t0 + 2'000'000, 7.0}}};
+  r.shutoffs = 2;
+  r.events.push_back({t0 + 20'000'000, "controller/0: pose not updated for 5 frames (20)"});
+  r.events.push_back({t0 + 3'000'000'000, "controller/0: pose not updated for 5 frames (5)"});
+  ASSERT_NE(r.host_stall_near(t0 + 20'000'000), nullptr);
+  EXPECT_DOUBLE_EQ(r.host_stall_near(t0 + 20'000'000)->late_ms, 31.5);
+  EXPECT_EQ(r.host_stall_near(t0 + 3'000'000'000), nullptr);
+  EXPECT_EQ(r.host_stall_near(t0 - 4'950'000'000)->late_ms, 6.0) << "a stall 50 ms before counts";
+  const std::string t = r.to_text();
+  EXPECT_NE(t.find("(20) [the host itself stalled 31.5 ms at"), std::string::npos) << t;
+  EXPECT_NE(t.find("(5)\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("its stalls of 10 ms or more: "), std::string::npos) << t;
+  EXPECT_EQ(t.find("7.0 ms,"), std::string::npos) << "a 7 ms stall is not listed: " << t;
+  const auto j = r.to_json();
+  EXPECT_DOUBLE_EQ(j["events"][0]["host_stall"]["late_ms"].get<double>(), 31.5);
+  EXPECT_FALSE(j["events"][1].contains("host_stall"));
+  EXPECT_EQ(j["host"]["stalls"].size(), 3u);
 }
 
 }  // namespace

@@ -37,6 +37,14 @@ TEST(FeedbackSchedule, ASectionFollowingTargetsPublishesAtOneKilohertzAndReports
   EXPECT_EQ(s.publishes, 1000);
   EXPECT_NEAR(s.reports, 100, 1);
   EXPECT_FALSE(s.schedule.resting());
+  EXPECT_TRUE(s.schedule.carrying());
+  s.fb[0].actual_ticks[0] = 0;  // active, but no coil carries current: no mover held up
+  s.step();
+  EXPECT_FALSE(s.schedule.carrying());
+  s.fb[0].actual_ticks[0] = 2000;
+  s.out.state = SectionState::kFailsafe;  // ramping down on its own: nothing an operator command could drop
+  s.step();
+  EXPECT_FALSE(s.schedule.carrying());
 }
 
 TEST(FeedbackSchedule, ARestingSectionPublishesOnlyItsReportsAndSaysItRests) {

@@ -45,6 +45,37 @@ TEST(ClosedLoop, LiftsOffHoldsAndReachesAGoal) {
   EXPECT_EQ(loop.controller().output().state, mf::control::ControllerState::kActive);
 }
 
+// ctl land: the z reference sinks at controller.landing_speed_m_per_s until the mover rests, then 0 A. It touches
+// down at landing speed, not after a free fall through the 1.7 mm gap (at 0.18 m/s), and x, y stay where they were.
+TEST(ClosedLoop, ALandingSetsTheMoverDownGentlyThenLeavesTheDrivesOnAtZeroAmps) {
+  const auto inst = installation("prototype64-camera");
+  ClosedLoop loop(inst, models(inst), model());
+  ASSERT_EQ(loop.start_up(), "");
+  loop.run_for(1.0);
+  const double x0 = loop.plant().truth().pose[0];
+  ASSERT_EQ(loop.controller().land(), "");
+  EXPECT_TRUE(loop.controller().landing());
+  double touchdown_speed = 0;
+  bool touched = false;
+  for (int i = 0; i < 2000 && loop.controller().output().state == mf::control::ControllerState::kActive; ++i) {
+    const double vz = loop.plant().truth().velocity[2];
+    loop.run_for(0.001);
+    if (!touched && loop.plant().truth().resting) {
+      touched = true;
+      touchdown_speed = std::abs(vz);
+    }
+  }
+  EXPECT_EQ(loop.controller().output().state, mf::control::ControllerState::kDrivesEnabled);
+  EXPECT_FALSE(loop.controller().landing());
+  loop.run_for(0.3);
+  EXPECT_TRUE(loop.plant().truth().resting);
+  EXPECT_TRUE(touched);
+  EXPECT_LT(touchdown_speed, 0.03) << "a drop through the whole gap lands at about 0.18 m/s";
+  EXPECT_NEAR(loop.plant().truth().pose[0], x0, 0.001);
+  EXPECT_EQ(loop.controller().output().max_abs_current_a, 0);
+  EXPECT_EQ(loop.controller().land(), "") << "nothing levitates: nothing to land";
+}
+
 TEST(ClosedLoop, SameSeedSameRunOtherSeedOtherNoise) {
   const auto inst = installation("prototype64-camera");
   const auto m = models(inst);

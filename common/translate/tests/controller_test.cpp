@@ -72,8 +72,8 @@ TEST(TranslateController, StateRoundTripsAndNamesTheShutoffOnlyWhenShutOff) {
   EXPECT_EQ(from_controller_state(m), view);
   EXPECT_EQ(unpack(pack(view)), view);
   EXPECT_EQ(not_levitating_reason(view),
-            "the mover is not levitating: its controller shut off (a stator section faulted, went fail-safe or stopped "
-            "reporting, section 2); ctl reset, then ctl enable");
+            "the mover is not levitating: its controller shut off (a stator section under the mover faulted or went "
+            "fail-safe, section 2); ctl reset, then ctl enable");
   EXPECT_EQ(not_levitating_reason({mf::control::ControllerState::kActive, mf::control::Shutoff::kNone, -1, true}), "");
   EXPECT_EQ(unpack(pack(ControllerStateView{})).shutoff_section, -1);
 }
