@@ -147,6 +147,8 @@ class ControllerService {
         return result(ask(Request::kEnableDrives), "drives enabled");
       }
       case mf::msg::CMD_DRIVER_DISABLE:
+        if (state_ == static_cast<int>(mc::ControllerState::kActive))
+          return {false, "the mover levitates and drives off would drop it: ctl land first"};
         ask(Request::kDisableDrives);
         to_amplifiers(mf::msg::CMD_DRIVER_DISABLE, std::chrono::seconds(3));
         return {true, "drives disabled"};
