@@ -1,7 +1,8 @@
 // The closed loop as a user meets it (issue 7's acceptance): `./magfloor up --installation prototype64-camera`
 // runs the amplifier self-test and lifts the mover off the stator to 6 mm by itself, every service its own
 // process over DDS, the plant simulated with its cameras; it holds steady within 0.05 mm; magfloorctl moves it
-// and shows it; disabling lands it with every coil at 0 A. Measured on mf/sim/truth, the plant's true pose.
+// and shows it; it refuses what would drop it and lands it gently on command; disabling lands it with every coil
+// at 0 A. Measured on mf/sim/truth, the plant's true pose.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -119,7 +120,7 @@ class Levitation : public ::testing::Test {
   std::unique_ptr<mf::dds::Reader<mf::msg::ControllerStatusPubSubType>> status_;
 };
 
-TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesAndLands) {
+TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesRefusesADropAndLands) {
   mf::msg::SimTruth t;
   ASSERT_TRUE(latest(t, 15s)) << up_->output();  // (it starts on the cover sheet: the plant's own tests show that)
 
@@ -150,6 +151,37 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesAndLands) {
   const auto goal = run_ctl_idempotent({"goal", "x=10mm"}, 5, 30s);
   ASSERT_EQ(goal.exit_code, 0) << goal.output;
   ASSERT_TRUE(wait_levitating(0.010, 0.0002, 5s)) << up_->output();
+
+  // Commands that would take the current from under it are refused while it levitates, with the reason (issue
+  // 26), and it holds on.
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"drives", "off"}, {"selftest"}, {"drives", "reset"}}) {
+    const auto r = ctl(args);
+    EXPECT_EQ(r.exit_code, 1) << args[0] << ": " << r.output;
+    EXPECT_NE(r.output.find("section 0 carries a levitating mover"), std::string::npos) << r.output;
+  }
+  EXPECT_TRUE(wait_levitating(0.010, 0.0003, 3s)) << "a refused command moved the mover: " << up_->output();
+
+  // ctl land sets it down gently and leaves the drives on at 0 A; after enable, drives off --land lands it first.
+  const auto land = run_ctl_idempotent({"land"}, 12, 30s);
+  ASSERT_EQ(land.exit_code, 0) << land.output;
+  EXPECT_NE(land.output.find("landed"), std::string::npos) << land.output;
+  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(latest(t));
+  EXPECT_TRUE(t.resting());
+  EXPECT_NEAR(t.pose_in_global().x_m(), 0.010, 0.001) << "it lands where it was";
+  const auto enable = run_ctl_idempotent({"enable"}, 5, 30s);
+  ASSERT_EQ(enable.exit_code, 0) << enable.output;
+  ASSERT_TRUE(wait_levitating(0.010, 0.0005, 15s)) << up_->output();
+  const auto off_landed = ctl({"drives", "off", "--land"});
+  ASSERT_EQ(off_landed.exit_code, 0) << off_landed.output;
+  EXPECT_NE(off_landed.output.find("landed"), std::string::npos) << off_landed.output;
+  EXPECT_NE(off_landed.output.find("drives disabled"), std::string::npos) << off_landed.output;
+  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(latest(t));
+  EXPECT_TRUE(t.resting());
+  ASSERT_EQ(run_ctl_idempotent({"drives", "on"}, 5, 30s).exit_code, 0);
+  ASSERT_EQ(run_ctl_idempotent({"enable"}, 5, 30s).exit_code, 0);
+  ASSERT_TRUE(wait_levitating(0.010, 0.0005, 15s)) << up_->output();
 
   // Control off: 0 A everywhere, and the mover lands on the cover sheet.
   const auto off = run_ctl_idempotent({"disable"}, 5, 30s);
