@@ -1,1 +1,1 @@
-magfloor_service(magfloorctl SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_planner CLI11::CLI11)
+magfloor_service(magfloorctl SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_planner magfloor_status CLI11::CLI11)

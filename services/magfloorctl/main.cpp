@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <cstdio>
 #include <optional>
 #include <thread>
@@ -26,6 +27,7 @@
 #include "common/dds/writer.hpp"
 #include "common/service/fastdds_log.hpp"
 #include "common/planner/arguments.hpp"
+#include "common/status/event_log.hpp"
 #include "common/translate/events.hpp"
 #include "referencePubSubTypes.h"
 #include "common/translate/status.hpp"
@@ -50,6 +52,7 @@ struct Options {
   bool json = false;
   bool watch = false;
   bool follow = false;
+  std::string severity = "info";
 };
 
 uint32_t resolve_domain(const Options& o) {
@@ -83,9 +86,15 @@ std::chrono::milliseconds timeout_of(const Options& o) {
   return std::chrono::milliseconds(static_cast<int64_t>(o.timeout_s * 1000));
 }
 
-int no_answer(uint32_t domain, const Options& o) {
-  std::fprintf(stderr, "magfloorctl: no MagFloor system answered on DDS domain %u within %.1f s (is ./magfloor up running?)\n",
-               domain, o.timeout_s);
+// `seen`: how many of the services addressed were discovered (matched the command topic) all the same.
+int no_answer(uint32_t domain, const Options& o, int seen = 0) {
+  if (seen > 0)
+    std::fprintf(stderr, "magfloorctl: %d MagFloor service%s discovered on DDS domain %u, none answered within %.1f s "
+                 "(busy, or its command thread is stuck: ./magfloor spy participants, ctl events)\n",
+                 seen, seen == 1 ? "" : "s", domain, o.timeout_s);
+  else
+    std::fprintf(stderr, "magfloorctl: no MagFloor system answered on DDS domain %u within %.1f s (is ./magfloor up running?)\n",
+                 domain, o.timeout_s);
   return 1;
 }
 
@@ -192,33 +201,52 @@ std::string clock_text(int64_t ns) {
   return fmt::format("{:02}:{:02}:{:02}.{:03}", t.tm_hour, t.tm_min, t.tm_sec, (ns / 1'000'000) % 1000);
 }
 
+void print_event(const Options& o, const mf::status::LoggedEvent& l) {
+  const auto& r = l.event;
+  const std::string folded = l.folded > 1 ? fmt::format(" (+{} like it that second)", l.folded - 1) : "";
+  if (o.json) {
+    std::printf("%s\n", nlohmann::json{{"time_ns", r.measured_ns}, {"source", l.source},
+                                       {"severity", mf::translate::severity_name(r.severity)},
+                                       {"kind", mf::translate::kind_name(r.kind)}, {"topic", r.topic},
+                                       {"mover_id", r.mover_id}, {"section_id", r.section_id},
+                                       {"count", r.count}, {"folded", l.folded}, {"text", r.text}}
+                            .dump()
+                            .c_str());
+  } else {
+    std::printf("%s %-7s %-16s %-15s %s%s\n", clock_text(r.measured_ns).c_str(), mf::translate::severity_name(r.severity),
+                l.source.c_str(), mf::translate::kind_name(r.kind), r.text.c_str(), folded.c_str());
+  }
+}
+
+// The window's events in time order, or with --follow each as it comes (common/status/event_log.hpp).
 int cmd_events(const Options& o, uint32_t domain) {
+  const auto min = mf::status::parse_severity(o.severity);
+  if (!min) {
+    std::fprintf(stderr, "magfloorctl: --severity is info, warning, error or shutoff, not '%s'\n", o.severity.c_str());
+    return 2;
+  }
   auto participant = make_participant(domain);
   mf::dds::Reader<mf::msg::EventPubSubType> events(*participant, mf::dds::kEventsTopic);
   const auto until = std::chrono::steady_clock::now() + timeout_of(o);
   bool any = false;
+  std::vector<mf::status::LoggedEvent> window;
+  mf::status::FollowFilter follow(*min);
   if (o.follow) stop_on_interrupt();
   while (!g_interrupted && (o.follow || std::chrono::steady_clock::now() < until)) {
     events.wait_for_data(100ms);
     mf::msg::Event e;
     while (events.take(e)) {
       any = true;
-      const auto r = mf::translate::from_msg(e);
-      if (o.json) {
-        std::printf("%s\n", nlohmann::json{{"time_ns", r.measured_ns}, {"source", e.source().to_string()},
-                                           {"severity", mf::translate::severity_name(r.severity)},
-                                           {"kind", mf::translate::kind_name(r.kind)}, {"topic", r.topic},
-                                           {"mover_id", r.mover_id}, {"section_id", r.section_id},
-                                           {"count", r.count}, {"text", r.text}}
-                                .dump()
-                                .c_str());
-      } else {
-        std::printf("%s %-7s %-16s %-15s %s\n", clock_text(r.measured_ns).c_str(), mf::translate::severity_name(r.severity),
-                    e.source().c_str(), mf::translate::kind_name(r.kind), r.text.c_str());
+      mf::status::LoggedEvent l{e.source().to_string(), mf::translate::from_msg(e), 1};
+      if (!o.follow) {
+        window.push_back(std::move(l));
+      } else if (follow.show(l)) {
+        print_event(o, l);
+        std::fflush(stdout);
       }
-      std::fflush(stdout);
     }
   }
+  for (const auto& l : mf::status::arrange(std::move(window), *min)) print_event(o, l);
   if (!any) std::fprintf(stderr, "magfloorctl: no events on DDS domain %u within %.1f s\n", domain, o.timeout_s);
   return 0;
 }
@@ -241,7 +269,7 @@ int send_command(const Options& o, uint32_t domain, const std::string& service, 
   }
   r.text = text;
   const auto answers = client.send(r, expected, std::chrono::duration_cast<std::chrono::milliseconds>(timeout_of(o)));
-  if (client.matched_services() < expected && answers.empty()) return no_answer(domain, o);
+  if (answers.empty()) return no_answer(domain, o, client.matched_services());
   int refused = 0;
   for (const auto& a : answers) {
     refused += !a.accepted;
@@ -284,6 +312,29 @@ int land_movers(const Options& o, uint32_t domain) {
                         : o.config_file;
   const int movers = mf::config::load_installation_file(file).movers_size();
   return send_command(all, domain, "controller", -1, movers, mf::msg::CMD_LAND, mf::planner::Vector6::Zero(), {}, "");
+}
+
+// After any shut-off, one command: every section's drive faults reset, the controller's latch reset, the drives
+// on, levitate; each step printed, the first that fails named (and the steps left undone).
+int cmd_recover(const Options& o, uint32_t domain) {
+  const auto zero = mf::planner::Vector6::Zero();
+  const std::vector<std::pair<const char*, std::function<int()>>> steps{
+      {"reset every section's drive faults",
+       [&] { return send_to_amplifiers(o, domain, -1, mf::msg::CMD_RESET, ""); }},
+      {"reset the controller's shut-off", [&] { return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_RESET, zero, {}, ""); }},
+      {"drives on", [&] { return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_DRIVER_ENABLE, zero, {}, ""); }},
+      {"levitate", [&] { return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_ENABLE, zero, {}, ""); }},
+  };
+  for (size_t i = 0; i < steps.size(); ++i) {
+    std::printf("recover %zu/%zu: %s\n", i + 1, steps.size(), steps[i].first);
+    std::fflush(stdout);
+    if (const int code = steps[i].second(); code != 0) {
+      std::fprintf(stderr, "magfloorctl: recover stopped at step %zu (%s); ctl status and ctl events say why\n", i + 1,
+                   steps[i].first);
+      return code;
+    }
+  }
+  return 0;
 }
 
 std::string absolute(const std::string& file) { return std::filesystem::absolute(file).string(); }
@@ -381,6 +432,8 @@ int main(int argc, char** argv) {
   auto* events = app.add_subcommand("events", "the event log");
   events->add_flag("--follow", o.follow, "keep printing new events");
   events->add_flag("--json", o.json, "one JSON object per line");
+  events->add_option("--severity", o.severity, "the least severe shown: info, warning, error or shutoff")
+      ->capture_default_str();
   app.add_subcommand("ping", "every service answers");
   app.add_option("--mover", o.mover, "mover id for planner commands")->capture_default_str();
   auto* goal = app.add_subcommand("goal", "move to a goal: x=10mm y=-5mm z=6mm roll=0.1deg pitch=0deg yaw=90deg");
@@ -420,6 +473,8 @@ int main(int argc, char** argv) {
   auto* ki = app.add_subcommand("ki", "the ki toggle: integrators of all axes but z on or off (§3.2)");
   ki->add_option("action", ki_action, "on or off")->required()->check(CLI::IsMember({"on", "off"}));
   auto* reset = app.add_subcommand("reset", "Auto Disable Reset: clear the controller's latched shut-off");
+  auto* recover = app.add_subcommand("recover", "after a shut-off: reset drive faults and the shut-off, drives on, "
+                                                "levitate (each step reported)");
   auto* sim = app.add_subcommand("sim", "inject a fault into the plant simulator: occlude on|off, block-laser HEAD on|off, "
                                         "force FX FY FZ [TX TY TZ], push VX VY VZ [WX WY WZ], place X Y [YAW]");
   sim->add_option("args", o.words, "fault and its values (SI)")->required();
@@ -477,6 +532,7 @@ int main(int argc, char** argv) {
     if (*disable) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_CONTROL_DISABLE, zero, {}, "");
     if (*ki) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_KI_TOGGLE, zero, {}, ki_action);
     if (*reset) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_RESET, zero, {}, "");
+    if (*recover) return cmd_recover(o, domain);
     if (*sim) return send_command(o, domain, "sim", -1, 1, mf::msg::CMD_SIM_FAULT, zero, {}, mf::planner::join_words(o.words));
     if (*set) {
       mf::planner::Vector6 v = mf::planner::Vector6::Zero();

@@ -179,8 +179,23 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesRefusesADropAnd
   std::this_thread::sleep_for(300ms);
   ASSERT_TRUE(latest(t));
   EXPECT_TRUE(t.resting());
-  ASSERT_EQ(run_ctl_idempotent({"drives", "on"}, 5, 30s).exit_code, 0);
-  ASSERT_EQ(run_ctl_idempotent({"enable"}, 5, 30s).exit_code, 0);
+  // ctl recover: drive faults reset, shut-off reset, drives on, levitate, each step reported; here from drives off,
+  // then from a shut-off (the cameras lose the mover: the pose goes stale).
+  const auto recover = run_ctl_idempotent({"recover"}, 5, 60s);
+  ASSERT_EQ(recover.exit_code, 0) << recover.output;
+  EXPECT_NE(recover.output.find("recover 4/4: levitate"), std::string::npos) << recover.output;
+  ASSERT_TRUE(wait_levitating(0.010, 0.0005, 15s)) << up_->output();
+  ASSERT_EQ(run_ctl_idempotent({"sim", "occlude", "on"}, 5, 30s).exit_code, 0);
+  mf::msg::ControllerStatus shut;
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while (std::chrono::steady_clock::now() < until && !(status_->take_latest(shut) && shut.state() == 3))
+    std::this_thread::sleep_for(20ms);
+  ASSERT_EQ(shut.state(), 3) << "occluded, the controller shuts off";
+  EXPECT_TRUE(shut.shutoff_reason() == mf::msg::SHUTOFF_POSE_STALE || shut.shutoff_reason() == mf::msg::SHUTOFF_POSE_INVALID)
+      << static_cast<int>(shut.shutoff_reason());
+  ASSERT_EQ(run_ctl_idempotent({"sim", "occlude", "off"}, 5, 30s).exit_code, 0);
+  const auto again = run_ctl_idempotent({"recover"}, 5, 60s);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
   ASSERT_TRUE(wait_levitating(0.010, 0.0005, 15s)) << up_->output();
 
   // Control off: 0 A everywhere, and the mover lands on the cover sheet.
