@@ -1,7 +1,9 @@
 #include "common/realtime/shared_memory_prefault.hpp"
 
+#include <sched.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +15,11 @@
 #endif
 
 namespace mf::realtime {
+namespace {
+
+constexpr uintptr_t kStepBytes = 64 * 1024;
+
+}  // namespace
 
 PrefaultResult SharedMemoryPrefault::run() {
   PrefaultResult r;
@@ -31,7 +38,14 @@ PrefaultResult SharedMemoryPrefault::run() {
     uintptr_t start = 0, end = 0;
     if (std::sscanf(range.c_str(), "%" SCNxPTR "-%" SCNxPTR, &start, &end) != 2 || end <= start) continue;
     seen_.insert(key);
-    if (madvise(reinterpret_cast<void*>(start), end - start, MADV_POPULATE_READ) != 0) {
+    // In 64 kB steps, a short hold of the mmap lock each: while one call holds it a receive thread's mmap of a new
+    // peer's segment waits, and behind that every page fault of the loops (a whole 4 MB at once held a loop 26 ms).
+    bool ok = true;
+    for (uintptr_t at = start; at < end && ok; at += kStepBytes) {
+      ok = madvise(reinterpret_cast<void*>(at), std::min<uintptr_t>(kStepBytes, end - at), MADV_POPULATE_READ) == 0;
+      sched_yield();
+    }
+    if (!ok) {
       ++r.failed;
       continue;
     }

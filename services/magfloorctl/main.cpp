@@ -7,6 +7,7 @@
 // Commands that get no answer within --timeout say so and exit 1.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -17,10 +18,12 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "coilsPubSubTypes.h"
 #include "commandPubSubTypes.h"
 #include "common/config/loader.hpp"
+#include "common/launch/launch_plan.hpp"
 #include "common/dds/clock.hpp"
 #include "common/dds/command_client.hpp"
 #include "common/dds/reader.hpp"
@@ -141,16 +144,50 @@ struct StatusReaders {
   std::map<fdds::InstanceHandle_t, std::string> names;
 };
 
-// Waits for the supervisor's installation sample, then lets the streams fill in.
-bool collect(StatusReaders& r, mf::status::SystemStatus& s, std::chrono::milliseconds timeout) {
+// The service instances the running installation is made of (its launch plan), by the name the supervisor
+// announced; empty when this host has no such installation file.
+std::vector<std::string> expected_services(const mf::status::SystemStatus& s) {
+  std::vector<std::string> names;
+  try {
+    const auto file = mf::config::find_installation(s.installation->name, mf::config::default_config_dirs());
+    for (const auto& p : mf::launch::launch_plan(mf::config::load_installation_file(file.string()), {}))
+      names.push_back(p.instance);
+  } catch (const std::exception&) {
+  }
+  return names;
+}
+
+// Instances of `expected` not (yet) heard from.
+std::vector<std::string> missing_services(const mf::status::SystemStatus& s, const std::vector<std::string>& expected) {
+  std::vector<std::string> missing;
+  for (const auto& name : expected)
+    if (std::none_of(s.services.begin(), s.services.end(), [&](const auto& svc) { return svc.instance == name; }))
+      missing.push_back(name);
+  return missing;
+}
+
+// Waits for the supervisor's installation sample, then until every service of its launch plan has said its state
+// and every mover and section reported, 1 s at most; who is still missing is in `missing`.
+bool collect(StatusReaders& r, mf::status::SystemStatus& s, std::chrono::milliseconds timeout,
+             std::vector<std::string>* missing = nullptr) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!s.installation && std::chrono::steady_clock::now() < until) {
     r.installation.wait_for_data(50ms);
     r.drain(s);
   }
   if (!s.installation) return false;
-  std::this_thread::sleep_for(300ms);
-  r.drain(s);
+  const auto expected = expected_services(s);
+  const auto complete = [&] {
+    bool movers = static_cast<int>(s.movers.size()) >= s.installation->movers &&
+                  std::all_of(s.movers.begin(), s.movers.end(), [](const auto& m) { return m.second.has_controller; });
+    return movers && static_cast<int>(s.sections.size()) >= s.installation->sections && missing_services(s, expected).empty();
+  };
+  const auto settle_until = std::min(until, std::chrono::steady_clock::now() + 1s);
+  while (!complete() && std::chrono::steady_clock::now() < settle_until) {
+    std::this_thread::sleep_for(20ms);
+    r.drain(s);
+  }
+  if (missing) *missing = missing_services(s, expected);
   return true;
 }
 
@@ -164,9 +201,13 @@ int cmd_status(const Options& o, uint32_t domain) {
   auto participant = make_participant(domain);
   StatusReaders readers(*participant);
   mf::status::SystemStatus status;
-  if (!collect(readers, status, timeout_of(o))) return no_answer(domain, o);
+  std::vector<std::string> missing;
+  if (!collect(readers, status, timeout_of(o), &missing)) return no_answer(domain, o);
   if (!o.watch) {
     print_status(status, o);
+    if (!missing.empty() && !o.json)
+      std::printf("missing: %s (no state from them within 1 s of the installation's)\n",
+                  fmt::format("{}", fmt::join(missing, ", ")).c_str());
     return 0;
   }
   stop_on_interrupt();
