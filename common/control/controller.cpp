@@ -154,6 +154,18 @@ std::string Controller::reset() {
   return "";
 }
 
+namespace {
+
+// Table 4.1's units: the linear axes' gains act on m and give N, the angular axes' on rad and give N m.
+const char* gain_unit(const std::string& kind, int axis) {
+  const bool linear = axis < 3;
+  if (kind == "kp") return linear ? "N/m" : "N m/rad";
+  if (kind == "ki") return linear ? "N/(m s)" : "N m/(rad s)";
+  return linear ? "N s/m" : "N m s/rad";
+}
+
+}  // namespace
+
 std::string Controller::set_gain(const std::string& kind, int axis, double value) {
   if (axis < 0 || axis >= kAxes) return "axis out of range";
   Vector6* gains = kind == "kp" ? &s_.gains.kp : kind == "ki" ? &s_.gains.ki : kind == "kd" ? &s_.gains.kd : nullptr;
@@ -164,7 +176,8 @@ std::string Controller::set_gain(const std::string& kind, int axis, double value
   if (!std::isfinite(value) || value < 0) return "a gain must be finite and not negative";
   const double lo = (*base)[axis] * s_.gain_change_min_factor, hi = (*base)[axis] * s_.gain_change_max_factor;
   if (value < lo || value > hi)
-    return "outside the allowed range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] of the installation's gain";
+    return fmt::format("{:g} is outside the allowed range [{:g}, {:g}] {} ({}x to {}x the installation's {:g})", value, lo,
+                       hi, gain_unit(kind, axis), s_.gain_change_min_factor, s_.gain_change_max_factor, (*base)[axis]);
   (*gains)[axis] = value;
   return "";
 }

@@ -7,59 +7,18 @@
 
 #include <fmt/format.h>
 
+#include "common/config/quantity.hpp"
+
 namespace mf::planner {
 namespace {
 
-enum class Dim { kLength, kAngle, kSpeed, kAcceleration, kCount };
-
-struct Unit {
-  const char* suffix;
-  Dim dim;
-  double to_si;
-};
-
-// Longest suffixes first so that "mm/s2" is not read as "mm".
-constexpr Unit kUnits[] = {
-    {"mm/s^2", Dim::kAcceleration, 1e-3}, {"mm/s2", Dim::kAcceleration, 1e-3}, {"m/s^2", Dim::kAcceleration, 1},
-    {"m/s2", Dim::kAcceleration, 1},      {"mm/s", Dim::kSpeed, 1e-3},         {"m/s", Dim::kSpeed, 1},
-    {"um", Dim::kLength, 1e-6},           {"mm", Dim::kLength, 1e-3},          {"deg", Dim::kAngle, M_PI / 180},
-    {"rad", Dim::kAngle, 1},              {"m", Dim::kLength, 1},
-};
-
-const char* dim_name(Dim d) {
-  switch (d) {
-    case Dim::kLength: return "a length (m, mm, um)";
-    case Dim::kAngle: return "an angle (deg, rad)";
-    case Dim::kSpeed: return "a speed (m/s, mm/s)";
-    case Dim::kAcceleration: return "an acceleration (m/s2, mm/s2)";
-    case Dim::kCount: return "a whole number";
-  }
-  return "?";
-}
+using mf::config::Dim;
 
 // "key=value[unit]" with the key expected to have dimension `dim`.
 ParseResult value_of(const std::string& token, const std::string& key, Dim dim, double& out) {
-  const std::string text = token.substr(key.size() + 1);
-  char* end = nullptr;
-  const double number = std::strtod(text.c_str(), &end);
-  if (end == text.c_str()) return {false, fmt::format("'{}': '{}' is not a number", token, text)};
-  if (!std::isfinite(number)) return {false, fmt::format("'{}': not a finite number", token)};
-  const std::string unit(end);
-  if (dim == Dim::kCount) {
-    if (!unit.empty() || number != std::floor(number) || number < 1)
-      return {false, fmt::format("'{}': {} must be a whole number of at least 1", token, key)};
-    out = number;
-    return {};
-  }
-  if (unit.empty()) return {false, fmt::format("'{}': give a unit, {} is {}", token, key, dim_name(dim))};
-  for (const auto& u : kUnits) {
-    if (unit == u.suffix) {
-      if (u.dim != dim) return {false, fmt::format("'{}': {} is {}", token, key, dim_name(dim))};
-      out = number * u.to_si;
-      return {};
-    }
-  }
-  return {false, fmt::format("'{}': unknown unit '{}'; {} is {}", token, unit, key, dim_name(dim))};
+  if (auto why = mf::config::parse_quantity(token.substr(key.size() + 1), dim, token, key, out); !why.empty())
+    return {false, why};
+  return {};
 }
 
 ParseResult split_key(const std::string& token, std::string& key) {

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <vector>
 
+#include "common/config/quantity.hpp"
+
 namespace mf::plant {
 namespace {
 
@@ -49,11 +51,22 @@ std::string parse_sim_fault(const std::string& text, SimFault& f) {
   f.kind = force ? SimFault::kForce : push ? SimFault::kPush : SimFault::kPlace;
   const size_t lo = place ? 2 : 3, hi = place ? 3 : 6;
   if (w.size() - 1 < lo || w.size() - 1 > hi)
-    return place ? "place X Y [YAW] (m, rad)" : what + " X Y Z [RX RY RZ] (" + (force ? "N, N*m)" : "m/s, rad/s)");
+    return place ? "place X Y [YAW] (SI: m, rad; or with units: 10mm, 90deg)"
+                 : what + " X Y Z [RX RY RZ] (SI: " + (force ? "N, N*m" : "m/s, rad/s") + "; or with units: " +
+                       (force ? "5N, 200mN, 0.1N*m)" : "50mm/s, 10deg/s)");
   f.values.setZero();
+  using mf::config::Dim;
   for (size_t i = 1; i < w.size(); ++i) {
+    const bool linear = i <= 3;
+    const Dim dim = place ? (i <= 2 ? Dim::kLength : Dim::kAngle)
+                    : force ? (linear ? Dim::kForce : Dim::kTorque)
+                            : (linear ? Dim::kSpeed : Dim::kAngularSpeed);
+    static const char* kAxes[] = {"x", "y", "z", "rx", "ry", "rz"};
     double v = 0;
-    if (!number(w[i], v)) return "'" + w[i] + "' is not a finite number";
+    // A bare number is SI, as these always took; a unit is converted (units as ctl goal takes them).
+    if (auto why = mf::config::parse_quantity(w[i], dim, w[i], what + " " + (place && i == 3 ? "yaw" : kAxes[i - 1]), v, false);
+        !why.empty())
+      return why;
     f.values[static_cast<long>(i - 1)] = v;
   }
   if (force && f.values.head<3>().norm() > 500) return "a disturbance above 500 N is not a test";

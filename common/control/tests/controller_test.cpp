@@ -205,6 +205,12 @@ TEST_F(ControllerTest, EnableNamesAFaultedSectionAndTheCommandThatClearsIt) {
   EXPECT_EQ(c_.enable_control(), "");
 }
 
+TEST_F(ControllerTest, AGainOutOfRangeSaysTheRangeWithItsUnit) {
+  EXPECT_EQ(c_.set_gain("kp", kZ, 1), "1 is outside the allowed range [2750, 44000] N/m (0.25x to 4x the installation's 11000)");
+  EXPECT_NE(c_.set_gain("kd", kGamma, 1000).find("N m s/rad"), std::string::npos);
+  EXPECT_EQ(c_.set_gain("kp", kZ, 12000), "");
+}
+
 TEST(ShutoffDetail, SaysTheOffendingQuantityWithItsUnit) {
   EXPECT_EQ(shutoff_detail(Shutoff::kPoseStale, 20, -1), "20 controller cycles without a new frame");
   EXPECT_EQ(shutoff_detail(Shutoff::kXyError, 0.0312, -1), "31.2 mm");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mf::plant {
 namespace {
 
@@ -21,6 +23,20 @@ TEST(SimFault, ParsesEachFault) {
   EXPECT_EQ(f.values[5], 1);
   EXPECT_EQ(parse_sim_fault("place 0.01 -0.02 0.5", f), "");
   EXPECT_EQ(f.kind, SimFault::kPlace);
+}
+
+// Units as ctl goal takes them (a bare number stays SI): the README's push at 0.05 mm/s.
+TEST(SimFault, TakesUnitsAsGoalsDo) {
+  SimFault f;
+  EXPECT_EQ(parse_sim_fault("push 0.05mm/s 0 0 0 0 10deg/s", f), "");
+  EXPECT_DOUBLE_EQ(f.values[0], 0.05e-3);
+  EXPECT_NEAR(f.values[5], 10 * M_PI / 180, 1e-12);
+  EXPECT_EQ(parse_sim_fault("force 200mN 0 -5N 0.1N*m", f), "");
+  EXPECT_DOUBLE_EQ(f.values[0], 0.2);
+  EXPECT_DOUBLE_EQ(f.values[3], 0.1);
+  EXPECT_EQ(parse_sim_fault("place 10mm -20mm 90deg", f), "");
+  EXPECT_DOUBLE_EQ(f.values[1], -0.02);
+  EXPECT_EQ(parse_sim_fault("push 5mm 0 0", f), "'5mm': push x is a speed (m/s, mm/s)");
 }
 
 TEST(SimFault, RefusesWithAReason) {
