@@ -142,7 +142,7 @@ std::string Spy::topics_text(bool verbose, bool as_json) const {
                           r.summary.readers);
   } else {
     text = fmt::format("{:<26} {:<30} {:>3} {:>3} {:>9} {:>5} {:>6}  {}\n", "TOPIC", "TYPE", "W", "R", "RATE Hz",
-                       "INST", "LOST", "TYPE FROM");
+                       "INST", "SPY LOST", "TYPE FROM");
     for (const auto& r : rows)
       text += fmt::format("{:<26} {:<30} {:>3} {:>3} {:>9} {:>5} {:>6}  {}\n", r.summary.name, r.summary.type_name,
                           r.summary.writers, r.summary.readers, r.tapped ? rate_text(r.stream.rate_hz) : "?",
@@ -270,13 +270,15 @@ std::string Spy::health_text(bool as_json) const {
                      {"writers", r.observed.writers}, {"deadline_s", r.expected.deadline_s},
                      {"deadline_missed", r.observed.deadline_missed},
                      {"deadline_missed_by_source", r.deadline_missed_by_source},
-                     {"lost", r.observed.stream.lost + r.observed.reported_lost},
+                     {"lost_by_spy", r.observed.stream.lost}, {"lost_by_readers", r.observed.reported_lost},
                      {"liveliness_changes", r.observed.liveliness_changes},
                      {"age_s", r.observed.stream.age_s}});
     return out.dump(2) + "\n";
   }
-  std::string text = fmt::format("{:<24} {:<13} {:>16} {:>3} {:>8} {:>6} {:>5} {:>9}  {}\n", "TOPIC", "STATE",
-                                 "RATE Hz (EXP)", "W", "DL MISS", "LOST", "LIVE", "AGE", "WHY");
+  // LOST: what the spy's own reader missed (a normal-priority tool on a busy host), then what the installation's
+  // readers reported lost on mf/events: only the second is the stack's.
+  std::string text = fmt::format("{:<24} {:<13} {:>16} {:>3} {:>8} {:>13} {:>5} {:>9}  {}\n", "TOPIC", "STATE",
+                                 "RATE Hz (EXP)", "W", "DL MISS", "LOST SPY/RDRS", "LIVE", "AGE", "WHY");
   size_t flagged = 0;
   for (const auto& r : rows) {
     flagged += r.verdict.flagged();
@@ -285,11 +287,11 @@ std::string Spy::health_text(bool as_json) const {
     std::string why = r.verdict.reason;
     for (const auto& [source, n] : r.deadline_missed_by_source)
       why += fmt::format("{}{} missed {}", why.empty() ? "" : "; ", source, n);
-    text += fmt::format("{:<24} {}{:<12} {:>16} {:>3} {:>8} {:>6} {:>5} {:>9}  {}\n", r.expected.topic,
+    text += fmt::format("{:<24} {}{:<12} {:>16} {:>3} {:>8} {:>13} {:>5} {:>9}  {}\n", r.expected.topic,
                         r.verdict.flagged() ? "!" : " ", diagnostics::topic_state_name(r.verdict.state),
                         fmt::format("{} ({})", rate_text(per_instance),
                                     r.expected.rate_hz > 0 ? fmt::format("{:g}", r.expected.rate_hz) : "-"),
-                        r.observed.writers, r.observed.deadline_missed, s.lost + r.observed.reported_lost,
+                        r.observed.writers, r.observed.deadline_missed, fmt::format("{}/{}", s.lost, r.observed.reported_lost),
                         r.observed.liveliness_changes, age_text(s.age_s), why);
   }
   return text + fmt::format("{} topic(s), {} flagged\n", rows.size(), flagged);

@@ -136,6 +136,32 @@ TEST_F(UpTest, TheFirstUpMakesTheTableShowingItsProgressAndThenLevitates) {
   std::filesystem::remove_all(cache);
 }
 
+// Issue 26: a client killed with SIGKILL must not deafen the next. 20 times in a row a `ctl events --follow` joins
+// and is killed (its port slot is left abandoned, its ports marked "not ok" by the services); every `ctl status`
+// after it answers. Killed clients' slots are skipped, and past the 16 slots a client numbers its ports by its
+// process, as a service does (common/launch/client_slots.hpp).
+TEST_F(UpTest, TwentyKilledClientsInARowNeverDeafenTheNext) {
+  Process up({bin_path("magfloor-launch"), "--installation", "prototype64-camera", "--domain", domain()});
+  ASSERT_TRUE(up.wait_for_output("look:", 10s)) << up.output();
+  auto first = ctl({"status"});
+  for (int attempt = 0; attempt < 10 && first.exit_code != 0; ++attempt) first = ctl({"status"});
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  for (int i = 0; i < 20; ++i) {
+    Process follow({bin_path("magfloorctl"), "--domain", domain(), "events", "--follow"});
+    std::this_thread::sleep_for(800ms);  // joined and matched: the services have sent to its ports
+    follow.signal(SIGKILL);
+    follow.wait(5s);
+    const auto status = ctl({"status", "--timeout", "3"});
+    ASSERT_EQ(status.exit_code, 0) << "after kill " << i + 1 << ": " << status.output;
+    ASSERT_NE(status.output.find("services (7)"), std::string::npos) << "after kill " << i + 1 << ": " << status.output;
+  }
+  up.signal(SIGINT);
+  const int status = up.wait(30s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << up.output();
+  for (int slot = 0; slot < 16; ++slot)
+    std::remove(("/tmp/magfloor-client-d" + domain() + "-" + std::to_string(slot) + ".lock").c_str());
+}
+
 // Ctrl-C on a following client ends it cleanly: it leaves the domain and gives its shared-memory port slot back
 // clean, so that the next tool may take those ports (a killed one's are never handed out again).
 TEST_F(UpTest, CtrlCOnEventsFollowEndsItCleanlyAndFreesItsPortSlot) {
