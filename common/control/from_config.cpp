@@ -57,4 +57,14 @@ ControllerSettings controller_settings(const mf::config::Installation& inst, int
   return s;
 }
 
+LiftCheckSettings lift_check_settings(const mf::config::Installation& inst, int mover_index) {
+  LiftCheckSettings s;
+  s.weight_n = inst.movers(mover_index).mass_kg() * 9.81;
+  s.coil_resistance_ohm = inst.stator().coil().resistance_ohm();
+  for (const auto& ps : inst.stator().power_supplies()) s.supplies[static_cast<int>(ps.id())] = {ps.voltage_v(), ps.current_limit_a()};
+  for (const auto& sec : inst.stator().sections())
+    s.supply_of_section[static_cast<int>(sec.id())] = static_cast<int>(sec.power_supply());
+  return s;
+}
+
 }  // namespace mf::control

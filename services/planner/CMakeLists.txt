@@ -1,1 +1,1 @@
-magfloor_service(magfloor-planner SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_planner magfloor_realtime)
+magfloor_service(magfloor-planner SOURCES main.cpp DEPS magfloor_service magfloor_translate magfloor_planner magfloor_realtime magfloor_control)

@@ -20,12 +20,16 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "common/config/parameters.hpp"
+#include "common/control/from_config.hpp"
+#include "common/control/lift_check.hpp"
+#include "common/magnetics/harmonic_model.hpp"
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
 #include "common/planner/reference_schedule.hpp"
 #include "common/realtime/mailbox.hpp"
 #include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/thread_policy.hpp"
+#include "common/realtime/triple_buffer.hpp"
 #include "common/service/runtime.hpp"
 #include "common/translate/controller.hpp"
 #include "common/translate/planner.hpp"
@@ -94,6 +98,11 @@ class PlannerService {
     coil_map_ = mf::stator::CoilMap::from_config(rt.installation().stator());
     core_.set_coil_heights(&coil_map_);
     core_.reset(mp::start_pose(rt.installation(), mover_index));
+    last_position_ = core_.output().position;
+    travel_x_m_ = config.travel_x_m;
+    travel_y_m_ = config.travel_y_m;
+    lift_.configure(mf::control::controller_settings(rt.installation(), mover_index),
+                    mf::control::lift_check_settings(rt.installation(), mover_index), &model_, &coil_map_);
   }
 
   int run() {
@@ -122,6 +131,7 @@ class PlannerService {
           req->goal.mask[a] = c.axis_mask()[a];
           req->goal.target[a] = c.values()[a];
         }
+        if (const auto why = unliftable(req->goal); !why.empty()) return refuse(why);
         break;
       case mf::msg::CMD_SHAPE:
       case mf::msg::CMD_RECORD: {
@@ -187,15 +197,30 @@ class PlannerService {
       std::lock_guard lock(io_mutex_);
       output_file_ = out_file;
     }
-    if (!v.accepted) {
-      mf::dds::EventRecord e;
-      e.severity = mf::dds::EventSeverity::kWarning;
-      e.kind = mf::dds::EventKind::kCommandRefused;
-      e.mover_id = mover_id_;
-      e.text = "planner refused: " + v.reason;
-      rt_.events().post(e);
-    }
+    if (!v.accepted) return refuse(v.reason);
     return {v.accepted, v.reason};
+  }
+
+  mf::service::CommandResult refuse(const std::string& why) {
+    mf::dds::EventRecord e;
+    e.severity = mf::dds::EventSeverity::kWarning;
+    e.kind = mf::dds::EventKind::kCommandRefused;
+    e.mover_id = mover_id_;
+    e.text = "planner refused: " + why;
+    rt_.events().post(e);
+    return {false, why};
+  }
+
+  // Why the coils could not hold the mover on its way to `goal` from where the reference is now ("" when they
+  // can): common/control/lift_check.hpp, before the goal reaches the 1 kHz thread.
+  std::string unliftable(const mp::GoalArgs& goal) {
+    position_.take(last_position_);
+    mp::Vector6 to = last_position_;
+    for (int a = 0; a < 6; ++a)
+      if (goal.mask[a]) to[a] = goal.target[a];
+    // Off the stator or not a number: the core refuses it, saying so.
+    if (!to.allFinite() || std::abs(to[0]) > travel_x_m_ || std::abs(to[1]) > travel_y_m_) return "";
+    return lift_.refusal(last_position_, to);
   }
 
   // Why motion cannot start now ("" when it can): the mover must levitate (mf/controller/state).
@@ -257,6 +282,8 @@ class PlannerService {
       // holds still, so that the controller has a place to lift to.
       in.follow_resting_mover = controller_seen_ && controller.state != mf::control::ControllerState::kActive;
       const auto& out = core_.update(in);
+      position_.write_slot() = out.position;  // for the lift check of the next goal (command thread)
+      position_.publish();
       if (reference_schedule_.due(out, mf::dds::monotonic_ns())) {  // 1 kHz while it changes (reference_schedule.hpp)
         mf::translate::to_reference(out, now, msg);
         reference_.write(msg);
@@ -362,6 +389,11 @@ class PlannerService {
   uint16_t mover_id_;
   mf::config::Installation installation_;  // with the parameters changed since start (command thread only)
   mf::stator::CoilMap coil_map_;
+  const mf::magnetics::HarmonicModel model_ = mf::magnetics::HarmonicModel::load(mf::magnetics::default_harmonic_model_path());
+  mf::control::LiftCheck lift_;
+  mf::realtime::TripleBuffer<mp::Vector6> position_;
+  mp::Vector6 last_position_ = mp::Vector6::Zero();  // command thread
+  double travel_x_m_ = 0, travel_y_m_ = 0;
   mp::Planner core_;
   mp::ReferenceSchedule reference_schedule_;  // 1 kHz thread
   mf::dds::Writer<mf::msg::ReferencePubSubType> reference_;

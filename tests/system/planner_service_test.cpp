@@ -146,6 +146,14 @@ TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
   const auto no_unit = ctl({"goal", "x=20"});
   EXPECT_EQ(no_unit.exit_code, 2);
   EXPECT_NE(no_unit.output.find("give a unit"), std::string::npos);
+  // A quarter turn here: the coils cannot hold the mover past about 40 deg (issue 26, the README's old example);
+  // refused before it moves, with where and why, and the nearest site where the turn holds (§6.4).
+  const auto turn = ctl({"goal", "x=10mm", "yaw=90deg"});
+  EXPECT_EQ(turn.exit_code, 1) << turn.output;
+  EXPECT_NE(turn.output.find("the coils cannot hold the mover on the way"), std::string::npos) << turn.output;
+  EXPECT_NE(turn.output.find("the same turn holds at x"), std::string::npos) << turn.output;
+  ASSERT_TRUE(next_reference(1s));
+  EXPECT_EQ(last_.position_in_global().x_m(), 0.02) << "a refused goal does not move the reference";
 }
 
 TEST_F(PlannerService, RefusesMotionWhileTheMoverDoesNotLevitateAndStopsARunWhenItShutsOff) {

@@ -1,0 +1,115 @@
+#include "common/control/lift_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/geometry/euler.hpp"
+
+namespace mf::control {
+
+void LiftCheck::configure(const ControllerSettings& controller, const LiftCheckSettings& s,
+                          const mf::magnetics::HarmonicModel* model, const mf::stator::CoilMap* map) {
+  c_ = controller;
+  s_ = s;
+  model_ = model;
+  map_ = map;
+  selector_.configure(map, controller.activation_square_m, controller.max_active_coils);
+  allocator_.configure(controller.allocation);
+}
+
+LiftVerdict LiftCheck::at(const Vector6& pose) const {
+  LiftVerdict v;
+  v.pose = pose;
+  ActiveCoils active;
+  selector_.select(pose[kX], pose[kY], pose[kGamma], active);  // §4.3, Fig. 4.5
+  mf::magnetics::MoverPoseInGlobal p;
+  p.position_m = {pose[kX], pose[kY], pose[kZ] + map_->height_at(pose[kX], pose[kY])};
+  p.alpha_rad = pose[kAlpha];
+  p.beta_rad = pose[kBeta];
+  p.gamma_rad = pose[kGamma];
+  mf::magnetics::WrenchMatrix gamma;
+  mf::magnetics::harmonic_wrench_matrix(*model_, p, active.coils, gamma);  // eq. 4.5
+  // The weight, held with the margin, as the mover feels it (eq. 4.7): about its centre of mass, no torque.
+  const Eigen::Matrix3d r = mf::geometry::rotation_xyz(pose[kAlpha], pose[kBeta], pose[kGamma]);
+  Wrench6 w = Wrench6::Zero();
+  w.head<3>() = r.transpose() * Eigen::Vector3d(0, 0, s_.weight_n * s_.force_margin);
+  const AllocationResult& a = allocator_.allocate(gamma, active.count, w);  // eq. 4.6, 4.8-4.10
+  std::map<int, double> draw_a;  // by supply
+  for (int i = 0; i < active.count; ++i) {
+    const double current = a.current_a[i];
+    v.max_current_a = std::max(v.max_current_a, std::abs(current));
+    const auto supply = s_.supply_of_section.find(active.section_id[i]);
+    if (supply == s_.supply_of_section.end()) continue;
+    const auto params = s_.supplies.find(supply->second);
+    if (params != s_.supplies.end()) draw_a[supply->second] += current * current * s_.coil_resistance_ohm / params->second.voltage_v;
+  }
+  if (a.status == AllocationStatus::kSingular) {
+    v.ok = false;
+    v.why = fmt::format("only {} coils under the mover: too few to hold it", active.count);
+    return v;
+  }
+  if (a.status == AllocationStatus::kSaturated) {
+    v.ok = false;
+    v.why = fmt::format("{} coils would sit at the {:g} A limit and still not hold {:.0f} % of the weight", a.saturated,
+                        c_.allocation.current_limit_a, s_.force_margin * 100);
+    return v;
+  }
+  for (const auto& [id, amps] : draw_a) {
+    v.supply_current_a = std::max(v.supply_current_a, amps);
+    const double limit = s_.supplies.at(id).current_limit_a * s_.supply_margin;
+    if (amps > limit) {
+      v.ok = false;
+      v.why = fmt::format("supply {} would draw {:.1f} A (its limit {:g} A, {:.0f} % of it allowed)", id, amps,
+                          s_.supplies.at(id).current_limit_a, s_.supply_margin * 100);
+      return v;
+    }
+  }
+  return v;
+}
+
+LiftVerdict LiftCheck::along(const Vector6& from, const Vector6& to) const {
+  const Vector6 d = to - from;
+  const double linear = d.head<3>().norm(), angular = d.tail<3>().cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(linear / s_.step_m, angular / s_.step_rad))));
+  LiftVerdict v;
+  for (int k = 0; k <= steps; ++k) {
+    v = at(from + d * (static_cast<double>(k) / steps));
+    if (!v.ok) return v;
+  }
+  return v;
+}
+
+std::optional<Eigen::Vector2d> LiftCheck::nearest_site(const Vector6& from, const Vector6& to, double radius_m) const {
+  constexpr double kGrid = 0.005;
+  const int n = static_cast<int>(radius_m / kGrid);
+  std::optional<Eigen::Vector2d> best;
+  double best_d = 1e9;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      const double dist = std::hypot(i * kGrid, j * kGrid);
+      if (dist > radius_m || dist >= best_d) continue;
+      Vector6 a = from, b = to;
+      a[kX] = b[kX] = to[kX] + i * kGrid;
+      a[kY] = b[kY] = to[kY] + j * kGrid;
+      if (along(a, b).ok) {
+        best = Eigen::Vector2d(b[kX], b[kY]);
+        best_d = dist;
+      }
+    }
+  return best;
+}
+
+std::string LiftCheck::refusal(const Vector6& from, const Vector6& to) const {
+  const LiftVerdict v = along(from, to);
+  if (v.ok) return "";
+  std::string text = fmt::format("the coils cannot hold the mover on the way: at x {:.1f} mm, y {:.1f} mm, yaw {:.1f} deg {}",
+                                 v.pose[kX] * 1e3, v.pose[kY] * 1e3, v.pose[kGamma] * 180 / M_PI, v.why);
+  const bool turns = std::abs(to[kGamma] - from[kGamma]) > s_.step_rad;
+  if (const auto site = turns ? nearest_site(from, to, 0.04) : std::nullopt)
+    text += fmt::format("; the same turn holds at x {:.1f} mm, y {:.1f} mm", (*site)[0] * 1e3, (*site)[1] * 1e3);
+  return text;
+}
+
+}  // namespace mf::control
