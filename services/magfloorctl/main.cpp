@@ -55,6 +55,7 @@ struct Options {
   bool json = false;
   bool watch = false;
   bool follow = false;
+  bool detach = false;
   std::string severity = "info";
 };
 
@@ -409,6 +410,42 @@ int cmd_shape(const Options& o, uint32_t domain, bool record) {
                          prefix + mf::planner::join_words(shape_words));
 }
 
+// After `learn` was accepted: each learning run as the planner reports it (mf/planner/state), until learning ends
+// or Ctrl-C (which leaves it learning).
+int follow_learning(const Options& o, uint32_t domain) {
+  auto participant = make_participant(domain);
+  mf::dds::Reader<mf::msg::PlannerStatePubSubType> states(*participant, mf::dds::kPlannerStateTopic);
+  stop_on_interrupt();
+  uint32_t shown_iteration = 0;
+  bool started = false;
+  std::string shown_detail;
+  while (!g_interrupted) {
+    states.wait_for_data(200ms);
+    mf::msg::PlannerState s;
+    while (states.take(s)) {
+      if (s.mover_id() != o.mover && o.mover >= 0) continue;
+      const bool learning = s.iterations_total() > 0 && s.mode() != mf::msg::PLANNER_IDLE;
+      if (learning) started = true;
+      if (learning && (s.iteration() != shown_iteration || s.detail().to_string() != shown_detail)) {
+        shown_iteration = s.iteration();
+        shown_detail = s.detail().to_string();
+        const auto& e = s.last_mean_abs_error();
+        std::printf("learning run %u of %u%s  %s\n", s.iteration(), s.iterations_total(),
+                    s.iteration() > 1 ? fmt::format(": last run's mean |error| x {:.3f} y {:.3f} z {:.3f} mm", e[0] * 1e3,
+                                                    e[1] * 1e3, e[2] * 1e3).c_str() : "",
+                    shown_detail.c_str());
+        std::fflush(stdout);
+      }
+      if (started && !learning) {
+        std::printf("learning ended: %s\n", s.detail().c_str());
+        return 0;
+      }
+    }
+  }
+  std::printf("(still learning; ctl status shows its run)\n");
+  return 0;
+}
+
 int cmd_play(const Options& o, uint32_t domain, bool learn) {
   if (o.words.size() != 1) {
     std::fprintf(stderr, "magfloorctl: name one trajectory file\n");
@@ -418,7 +455,9 @@ int cmd_play(const Options& o, uint32_t domain, bool learn) {
   values[0] = o.iterations;
   std::string text = absolute(o.words[0]);
   if (learn && !o.out_file.empty()) text += " " + absolute(o.out_file);
-  return send_to_planner(o, domain, learn ? mf::msg::CMD_LEARN : mf::msg::CMD_PLAY, values, {}, text);
+  const int sent = send_to_planner(o, domain, learn ? mf::msg::CMD_LEARN : mf::msg::CMD_PLAY, values, {}, text);
+  if (sent != 0 || !learn || o.detach) return sent;
+  return follow_learning(o, domain);
 }
 
 int cmd_ping(const Options& o, uint32_t domain) {
@@ -490,6 +529,7 @@ int main(int argc, char** argv) {
   learn->add_option("file", o.words, "trajectory file")->required();
   learn->add_option("--iterations", o.iterations, "runs")->capture_default_str();
   learn->add_option("--out", o.out_file, "where to save the learned trajectory (default: the file itself)");
+  learn->add_flag("--detach", o.detach, "return once accepted instead of following each run");
   auto* stop = app.add_subcommand("stop", "stop what the planner runs: decelerate to rest");
   int section = -1;
   std::string drives_action;

@@ -195,7 +195,6 @@ TEST_F(PlannerService, RecordsAShapePlaysItAndLearnsFromThePose) {
   const auto rec = ctl({"record", file, "circle", "r=30mm", "v=100mm/s"});
   ASSERT_EQ(rec.exit_code, 0) << rec.output;
   ASSERT_TRUE(until([](const auto& r) { return r.log_run(); }, 3s));
-  const uint32_t run = last_.run_id();
   ASSERT_TRUE(until([](const auto& r) { return !r.log_run(); }, 10s));
   std::this_thread::sleep_for(300ms);  // the I/O thread writes the file
   const auto t = mf::planner::read_trajectory(file);
@@ -209,10 +208,13 @@ TEST_F(PlannerService, RecordsAShapePlaysItAndLearnsFromThePose) {
   start_poses();
   std::this_thread::sleep_for(300ms);
   const std::string learned = file + ".learned";
+  // ctl learn follows each run as the planner reports it (--detach would return at once): two runs of ~2 s each,
+  // with the update in between.
   const auto learn = ctl({"learn", file, "--iterations", "2", "--out", learned});
   ASSERT_EQ(learn.exit_code, 0) << learn.output;
-  ASSERT_TRUE(until([&](const auto& r) { return r.log_run() && r.run_id() > run; }, 3s));
-  // Two runs of ~2 s each, with the update in between.
+  EXPECT_NE(learn.output.find("learning run 1 of 2"), std::string::npos) << learn.output;
+  EXPECT_NE(learn.output.find("learning run 2 of 2: last run's mean |error| x"), std::string::npos) << learn.output;
+  EXPECT_NE(learn.output.find("learning ended"), std::string::npos) << learn.output;
   const auto deadline = std::chrono::steady_clock::now() + 15s;
   while (std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(learned)) std::this_thread::sleep_for(100ms);
   ASSERT_TRUE(std::filesystem::exists(learned)) << planner_->output();
