@@ -40,7 +40,35 @@ Spy::Spy(const SpyOptions& options) : observer_(options) { watch_events(); }
 
 Spy::~Spy() = default;
 
+const diagnostics::InstallationTopics* Spy::installation_topics() const {
+  std::string name;
+  {
+    std::lock_guard lock(events_mutex_);
+    name = installation_name_;
+  }
+  if (name.empty()) return nullptr;
+  if (name != topics_for_) {
+    topics_for_ = name;
+    installation_topics_.reset();
+    try {
+      installation_topics_ = diagnostics::installation_topics(mf::config::load_installation_file(
+          mf::config::find_installation(name, mf::config::default_config_dirs()).string()));
+    } catch (const std::exception&) {
+      // Not on this host: the table's own expectations stand.
+    }
+  }
+  return installation_topics_ ? &*installation_topics_ : nullptr;
+}
+
 void Spy::watch_events() {
+  if (TopicTap* info = observer_.tap(std::string(dds::kInstallationTopic.name))) {
+    info->add_consumer([this](const SampleMeta&, const Fields& f) {
+      if (const auto* name = diagnostics::find_field(f, "name")) {
+        std::lock_guard lock(events_mutex_);
+        installation_name_ = diagnostics::value_text(name->value);
+      }
+    });
+  }
   // The services report their own readers' and writers' deadline misses, liveliness changes and lost samples on
   // mf/events (common/dds/listeners.hpp), each with its running total. Read like any topic, by its type.
   TopicTap* tap = observer_.tap(std::string(dds::kEventsTopic.name));
@@ -227,12 +255,16 @@ size_t Spy::show(const std::string& topic, size_t count, bool as_json, const std
 std::vector<HealthRow> Spy::health_rows() const {
   std::vector<HealthRow> rows;
   const int64_t now = dds::wall_ns();
+  const diagnostics::InstallationTopics* here = installation_topics();
   for (const auto& t : observer_.table().topic()) {
     if (!topic_filter_.matches(t.name())) continue;
+    if (here && here->absent_writers.count(t.writer())) continue;  // a sensor this installation does not have
     HealthRow row;
     row.expected.topic = t.name();
     row.expected.writer = t.writer();
     row.expected.rate_hz = diagnostics::expected_rate_hz(t.rate());
+    if (here)
+      if (const auto rate = here->rate_hz.find(t.name()); rate != here->rate_hz.end()) row.expected.rate_hz = rate->second;
     row.expected.deadline_s = observer_.table_deadline_s(t.name());
     row.observed.writers = static_cast<int>(graph().writers_of(t.name()).size());
     if (TopicTap* tap = observer_.find_tap(t.name())) {

@@ -6,12 +6,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "common/diagnostics/content_filter.hpp"
+#include "common/diagnostics/installation_topics.hpp"
 #include "common/diagnostics/topic_health.hpp"
 #include "common/diagnostics/topic_pattern.hpp"
 #include "common/dds/participant.hpp"
@@ -71,6 +73,8 @@ class Spy {
 
  private:
   void watch_events();
+  // The expectations of the installation the supervisor announced (mf/system/installation), if its file is here.
+  const diagnostics::InstallationTopics* installation_topics() const;
 
   DomainObserver observer_;
   diagnostics::TopicPattern topic_filter_;
@@ -80,6 +84,9 @@ class Spy {
   };
   mutable std::mutex events_mutex_;
   std::map<std::string, std::map<std::string, EventCounts>> events_by_topic_;  // topic -> source -> counts
+  std::string installation_name_;  // under events_mutex_
+  mutable std::string topics_for_;
+  mutable std::optional<diagnostics::InstallationTopics> installation_topics_;
 };
 
 }  // namespace mf::introspection
