@@ -11,4 +11,8 @@ namespace mf::config {
 // `installation` is left as it was).
 std::string set_parameter(Installation& installation, const std::string& path, double value);
 
+// The parameter's value as an operator reads it, into `text`: "planner.max_speed_m_per_s = 0.5 m/s (min 0.01 m/s,
+// max 5 m/s, default 0.5 m/s)". Returns "" on success, else why not (the same reasons as set_parameter).
+std::string get_parameter(const Installation& installation, const std::string& path, std::string& text);
+
 }  // namespace mf::config

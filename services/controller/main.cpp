@@ -155,6 +155,12 @@ class ControllerService {
       case mf::msg::CMD_CONTROL_ENABLE: return result(ask(Request::kEnableControl), "levitating");
       case mf::msg::CMD_CONTROL_DISABLE: return result(ask(Request::kDisableControl), "control disabled: 0 A");
       case mf::msg::CMD_LAND: return land();
+      case mf::msg::CMD_GET_PARAMETER: {
+        if (text.rfind("controller.", 0) != 0) return {false, "the controller answers controller.* parameters"};
+        std::string value;
+        if (auto why = mf::config::get_parameter(inst_, text, value); !why.empty()) return {false, why};
+        return {true, value + " (running)"};
+      }
       case mf::msg::CMD_KI_TOGGLE: {
         const bool on = text != "off";
         return result(ask(Request::kKi, on), on ? "integrators on in every axis" : "integrators off except z");
@@ -182,14 +188,17 @@ class ControllerService {
     // controller.gains.kp.x etc.: within the installation's bounds and the allowed change factors.
     static const char* kAxes[] = {"x", "y", "z", "alpha", "beta", "gamma"};
     Request r;
+    mf::config::Installation copy = inst_;
     if (path == "controller.estimator.enabled") {
       r.kind = Request::kEstimator;
       r.on = value != 0;
-      return result(ask(r), value != 0 ? "state estimator on" : "state estimator off");
+      if (auto why = mf::config::set_parameter(copy, path, value); !why.empty()) return {false, why};
+      const auto done = result(ask(r), value != 0 ? "state estimator on" : "state estimator off");
+      if (done.accepted) inst_ = copy;  // what ctl get answers
+      return done;
     }
     const std::string prefix = "controller.gains.";
     if (path.rfind(prefix, 0) != 0) return {false, "the controller sets controller.gains.* and controller.estimator.enabled"};
-    mf::config::Installation copy = inst_;
     if (auto why = mf::config::set_parameter(copy, path, value); !why.empty()) return {false, why};
     const std::string rest = path.substr(prefix.size());  // "kp.x"
     const auto dot = rest.find('.');
@@ -199,7 +208,9 @@ class ControllerService {
     for (int a = 0; a < 6; ++a)
       if (dot != std::string::npos && rest.substr(dot + 1) == kAxes[a]) r.axis = a;
     r.value = value;
-    return result(ask(r), fmt::format("{} = {:g}", path, value));
+    const auto done = result(ask(r), fmt::format("{} = {:g}", path, value));
+    if (done.accepted) inst_ = copy;
+    return done;
   }
 
   // On the 1 kHz thread, between two cycles. A command's verdict text is the one allocation a cycle may make.

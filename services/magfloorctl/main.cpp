@@ -23,6 +23,7 @@
 #include "coilsPubSubTypes.h"
 #include "commandPubSubTypes.h"
 #include "common/config/loader.hpp"
+#include "common/config/parameters.hpp"
 #include "common/launch/launch_plan.hpp"
 #include "common/dds/clock.hpp"
 #include "common/dds/command_client.hpp"
@@ -566,6 +567,9 @@ int main(int argc, char** argv) {
                                         "(SI, the unit is in the name; bounds as in the schema)");
   set->add_option("parameter", parameter, "path in the installation schema")->required();
   set->add_option("value", value, "new value, SI")->required();
+  auto* get = app.add_subcommand("get", "a parameter's value, unit and bounds: get planner.max_speed_m_per_s (a running "
+                                        "controller's or planner's; any other from the installation file)");
+  get->add_option("parameter", parameter, "path in the installation schema")->required();
   CLI11_PARSE(app, argc, argv);
 
   uint32_t domain = 0;
@@ -615,6 +619,22 @@ int main(int argc, char** argv) {
     if (*reset) return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_RESET, zero, {}, "");
     if (*recover) return cmd_recover(o, domain);
     if (*sim) return send_command(o, domain, "sim", -1, 1, mf::msg::CMD_SIM_FAULT, zero, {}, mf::planner::join_words(o.words));
+    if (*get) {
+      if (parameter.rfind("controller.", 0) == 0)
+        return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_GET_PARAMETER, zero, {}, parameter);
+      if (parameter.rfind("planner.", 0) == 0)
+        return send_command(o, domain, "planner", -1, 1, mf::msg::CMD_GET_PARAMETER, zero, {}, parameter);
+      const auto file = o.config_file.empty()
+                            ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
+                            : o.config_file;
+      std::string text;
+      if (auto why = mf::config::get_parameter(mf::config::load_installation_file(file), parameter, text); !why.empty()) {
+        std::fprintf(stderr, "magfloorctl: %s\n", why.c_str());
+        return 2;
+      }
+      std::printf("%s (from %s)\n", text.c_str(), file.c_str());
+      return 0;
+    }
     if (*set) {
       mf::planner::Vector6 v = mf::planner::Vector6::Zero();
       v[0] = value;

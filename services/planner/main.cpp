@@ -181,6 +181,13 @@ class PlannerService {
         ilc_ = req->config.ilc;
         break;
       }
+      case mf::msg::CMD_GET_PARAMETER: {
+        const std::string path = c.text().to_string();
+        if (path.rfind("planner.", 0) != 0) return {false, "the planner answers planner.* parameters"};
+        std::string value;
+        if (auto why = mf::config::get_parameter(installation_, path, value); !why.empty()) return {false, why};
+        return {true, value + " (running)"};
+      }
       default:
         return {false, "the planner does not handle this command"};
     }

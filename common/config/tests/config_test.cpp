@@ -196,6 +196,19 @@ TEST(Parameters, SetsAValueWithinItsBounds) {
   EXPECT_DOUBLE_EQ(inst.planner().ilc().kp().x(), 2000);
 }
 
+TEST(Parameters, GetsAValueWithItsUnitAndBounds) {
+  Installation inst = load_installation_file(kConfigDir / "prototype64-camera.textproto");
+  std::string text;
+  EXPECT_EQ(get_parameter(inst, "planner.max_speed_m_per_s", text), "");
+  EXPECT_EQ(text, "planner.max_speed_m_per_s = 0.3 m/s (max 5 m/s, above 0, default 0.3 m/s)");
+  ASSERT_EQ(set_parameter(inst, "planner.max_speed_m_per_s", 0.5), "");
+  EXPECT_EQ(get_parameter(inst, "planner.max_speed_m_per_s", text), "");
+  EXPECT_EQ(text.rfind("planner.max_speed_m_per_s = 0.5 m/s", 0), 0u) << text;
+  EXPECT_EQ(get_parameter(inst, "controller.gains.kp.z", text), "");
+  EXPECT_EQ(text.rfind("controller.gains.kp.z = 11000", 0), 0u) << text;
+  EXPECT_EQ(get_parameter(inst, "planner.max_sped", text), "no parameter 'planner.max_sped' in the installation schema");
+}
+
 TEST(Parameters, RefusesWithTheReasonAndLeavesTheInstallationAlone) {
   Installation inst = load_installation_file(kConfigDir / "prototype64-camera.textproto");
   EXPECT_EQ(set_parameter(inst, "planner.max_speed_m_per_s", 9),
