@@ -181,6 +181,10 @@ TEST_F(PlannerService, ParametersChangeWithinTheirBoundsOnly) {
   EXPECT_NE(refused.output.find("value 9 m/s is above the maximum 5 m/s"), std::string::npos) << refused.output;
   const auto ok = ctl({"set", "planner.max_speed_m_per_s", "0.05"});
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  const auto got = ctl({"get", "planner.max_speed_m_per_s"});
+  ASSERT_EQ(got.exit_code, 0) << got.output;
+  EXPECT_NE(got.output.find("planner.max_speed_m_per_s = 0.05 m/s (max 5 m/s"), std::string::npos) << got.output;
+  EXPECT_NE(got.output.find("(running)"), std::string::npos) << got.output;
   ASSERT_EQ(ctl({"goal", "x=100mm"}).exit_code, 0);
   double top = 0;
   until([&](const auto& r) {
