@@ -67,7 +67,8 @@ ParseResult parse_shape(const std::vector<std::string>& tokens, ShapeRequest& ou
   out = ShapeRequest{};
   if (tokens.empty()) return {false, "name a shape: circle, ellipse, figure8, rectangle, square"};
   const std::string& kind = tokens[0];
-  std::map<std::string, Dim> allowed = {{"v", Dim::kSpeed}, {"a", Dim::kAcceleration}, {"loops", Dim::kCount}};
+  std::map<std::string, Dim> allowed = {{"v", Dim::kSpeed},      {"a", Dim::kAcceleration}, {"loops", Dim::kCount},
+                                        {"cx", Dim::kLength},    {"cy", Dim::kLength}};
   if (kind == "circle") {
     out.kind = ShapeRequest::kCircle;
     allowed["r"] = Dim::kLength;
@@ -83,6 +84,7 @@ ParseResult parse_shape(const std::vector<std::string>& tokens, ShapeRequest& ou
   } else {
     return {false, fmt::format("unknown shape '{}' (circle, ellipse, figure8, rectangle, square)", kind)};
   }
+  bool centred_x = false, centred_y = false;
   for (size_t i = 1; i < tokens.size(); ++i) {
     const auto& t = tokens[i];
     std::string key;
@@ -104,7 +106,11 @@ ParseResult parse_shape(const std::vector<std::string>& tokens, ShapeRequest& ou
     else if (key == "v") out.speed_m_per_s = v;
     else if (key == "a") out.acceleration_m_per_s2 = v;
     else if (key == "loops") out.loops = static_cast<int>(v);
+    else if (key == "cx") out.centre_m.x() = v, centred_x = true;
+    else if (key == "cy") out.centre_m.y() = v, centred_y = true;
   }
+  if (centred_x != centred_y) return {false, "a centre needs both cx and cy"};
+  out.centred = centred_x;
   return {};
 }
 

@@ -25,7 +25,7 @@ struct GoalArgs {
 ParseResult parse_goal(const std::vector<std::string>& tokens, GoalArgs& out);
 
 // First token the shape: circle (r), ellipse (rx, ry), figure8 (rx, ry), rectangle (w, h), square (side);
-// then v (speed), a (acceleration), loops.
+// then v (speed), a (acceleration), loops, and cx and cy (its centre; without them it starts where the mover is).
 ParseResult parse_shape(const std::vector<std::string>& tokens, ShapeRequest& out);
 
 std::vector<std::string> split_words(const std::string& text);

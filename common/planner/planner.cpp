@@ -160,7 +160,14 @@ Verdict Planner::shape(const ShapeRequest& r, Trajectory* record_buffer) {
   if (out_.mode != Mode::kIdle) return {false, fmt::format("busy ({}): stop it first", mode_name(out_.mode))};
   if (!(r.speed_m_per_s > 0) || !(r.acceleration_m_per_s2 > 0) || r.loops < 1)
     return {false, "a shape needs a positive speed and acceleration and at least one loop"};
-  const double x0 = out_.position[kX], y0 = out_.position[kY];
+  // Where it starts: here, or the left point (a rectangle's first corner) of the path around the given centre.
+  double x0 = out_.position[kX], y0 = out_.position[kY];
+  if (r.centred) {
+    const bool box = r.kind == ShapeRequest::kRectangle;
+    x0 = r.centre_m.x() - (box ? r.width_m / 2 : r.radius_x_m);
+    y0 = r.centre_m.y() - (box ? r.height_m / 2 : 0.0);
+  }
+  const bool approach = std::hypot(x0 - out_.position[kX], y0 - out_.position[kY]) > 1e-9;
   ellipse_.reset();
   eight_.reset();
   corners_.clear();
@@ -182,9 +189,6 @@ Verdict Planner::shape(const ShapeRequest& r, Trajectory* record_buffer) {
       corners_.push_back({x0, y0});
     }
     corner_ = 0;
-    xy_.set_limits(r.speed_m_per_s, r.acceleration_m_per_s2, config_.step_s);
-    xy_.reset(out_.position.head<2>());
-    xy_.set_goal(corners_[0]);
     const double perimeter = 2 * (std::abs(r.width_m) + std::abs(r.height_m)) * r.loops;
     duration = perimeter / r.speed_m_per_s + 4.0 * r.loops * r.speed_m_per_s / r.acceleration_m_per_s2;
   } else {
@@ -200,6 +204,10 @@ Verdict Planner::shape(const ShapeRequest& r, Trajectory* record_buffer) {
   }
   shape_t_ = 0;
   shape_origin_ = out_.position;
+  shape_origin_[kX] = x0;
+  shape_origin_[kY] = y0;
+  rectangle_speed_ = r.speed_m_per_s;
+  rectangle_acceleration_ = r.acceleration_m_per_s2;
   recording_ = record_buffer != nullptr;
   if (recording_) {
     std::swap(record_, *record_buffer);
@@ -207,9 +215,30 @@ Verdict Planner::shape(const ShapeRequest& r, Trajectory* record_buffer) {
     record_.position.clear();  // keeps the caller's reserved capacity
     record_.feedforward.clear();
   }
+  if (approach) {
+    std::array<bool, 6> xy{};
+    xy[kX] = xy[kY] = true;
+    begin_ramps_to(shape_origin_, xy);
+    out_.mode = Mode::kApproach;
+    shape_after_approach_ = true;
+    dwell_left_ = 0;
+    return {true, fmt::format("ramping to its start (x {:.1f} mm, y {:.1f} mm), then running for about {:.1f} s",
+                              x0 * 1e3, y0 * 1e3, duration)};
+  }
+  begin_shape();
+  return {true, fmt::format("running for about {:.1f} s", duration)};
+}
+
+// The shape set up by shape() begins here, at its start (x0, y0), at rest.
+void Planner::begin_shape() {
+  if (!corners_.empty()) {
+    xy_.set_limits(rectangle_speed_, rectangle_acceleration_, config_.step_s);
+    xy_.reset(out_.position.head<2>());
+    xy_.set_goal(corners_[0]);
+  }
+  shape_origin_ = out_.position;
   out_.mode = Mode::kShape;
   start_run();
-  return {true, fmt::format("running for about {:.1f} s", duration)};
 }
 
 Verdict Planner::check_play(const Trajectory& t) const {
@@ -252,6 +281,7 @@ void Planner::start_run() {
 void Planner::stop() {
   if (recording_ && out_.mode == Mode::kShape) recorded_ = std::move(record_);
   recording_ = false;
+  shape_after_approach_ = false;
   iteration_ = iterations_total_ = 0;
   out_.log_run = false;
   out_.feedforward.setZero();
@@ -344,7 +374,10 @@ const PlannerOutput& Planner::update(const PlannerInputs& in) {
       break;
     case Mode::kApproach:
       step_ramps();
-      if (!ramping_ && dwell_left_ > 0) {
+      if (!ramping_ && shape_after_approach_) {
+        shape_after_approach_ = false;
+        begin_shape();
+      } else if (!ramping_ && dwell_left_ > 0) {
         --dwell_left_;
       } else if (!ramping_) {
         out_.mode = Mode::kPlaying;

@@ -44,6 +44,10 @@ struct ShapeRequest {
   double speed_m_per_s = 0.1;
   double acceleration_m_per_s2 = 2.5;
   int loops = 1;
+  // Centred on this point (cx, cy): the planner first ramps to the shape's start, its left point (a rectangle's
+  // lower left corner). Not centred: it starts where the mover is.
+  bool centred = false;
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
 };
 
 struct Verdict {
@@ -130,6 +134,7 @@ class Planner {
   Verdict check_box(double x0, double x1, double y0, double y1) const;
   Verdict check_play(const Trajectory& t) const;
   void start_run();
+  void begin_shape();
   void begin_ramps_to(const Vector6& target, const std::array<bool, 6>& mask);
   void step_ramps();
   void finish_playback();
@@ -148,6 +153,8 @@ class Planner {
   std::vector<Eigen::Vector2d> corners_;
   size_t corner_ = 0;
   double shape_t_ = 0;
+  bool shape_after_approach_ = false;  // a centred shape: kApproach ramps to its start first
+  double rectangle_speed_ = 0, rectangle_acceleration_ = 0;
   Vector6 shape_origin_ = Vector6::Zero();
   bool recording_ = false;
   Trajectory record_;

@@ -26,7 +26,7 @@ TEST(Arguments, MistakesAreNamed) {
   EXPECT_EQ(parse_goal(split_words("x=1mm x=2mm"), g).error, "'x=2mm': x is given twice");
   EXPECT_EQ(parse_goal(split_words("x=1furlong"), g).error, "'x=1furlong': unknown unit 'furlong'; x is a length (m, mm, um)");
   ShapeRequest s;
-  EXPECT_EQ(parse_shape(split_words("circle w=1mm"), s).error, "'w=1mm': a circle takes a, loops, r, v");
+  EXPECT_EQ(parse_shape(split_words("circle w=1mm"), s).error, "'w=1mm': a circle takes a, cx, cy, loops, r, v");
   EXPECT_EQ(parse_shape(split_words("circle loops=1.5"), s).error, "'loops=1.5': loops must be a whole number of at least 1");
   EXPECT_EQ(parse_shape(split_words("hexagon"), s).error, "unknown shape 'hexagon' (circle, ellipse, figure8, rectangle, square)");
 }
@@ -42,6 +42,16 @@ TEST(Arguments, Shapes) {
   ASSERT_TRUE(parse_shape(split_words("square side=-68mm"), s).ok);
   EXPECT_EQ(s.kind, ShapeRequest::kRectangle);
   EXPECT_DOUBLE_EQ(s.height_m, -0.068);
+}
+
+TEST(Arguments, AShapeTakesACentreAsBothCoordinates) {
+  ShapeRequest s;
+  ASSERT_TRUE(parse_shape(split_words("circle r=50mm cx=20mm cy=-30mm"), s).ok);
+  EXPECT_TRUE(s.centred);
+  EXPECT_DOUBLE_EQ(s.centre_m.y(), -0.03);
+  EXPECT_EQ(parse_shape(split_words("circle r=50mm cx=20mm"), s).error, "a centre needs both cx and cy");
+  ASSERT_TRUE(parse_shape(split_words("square side=40mm"), s).ok);
+  EXPECT_FALSE(s.centred);
 }
 
 }  // namespace

@@ -138,6 +138,37 @@ TEST_F(PlannerTest, CircleLogsItsRunAndComesBackToItsStart) {
   EXPECT_NEAR(rec->position.back()[kX], -0.1, 1e-9);
 }
 
+// A circle centred on a point (cx, cy): the planner ramps to its left point first, then runs it around that centre
+// and ends there; the run is logged only from the start of the circle.
+TEST_F(PlannerTest, ACentredCircleRampsToItsStartFirstAndRunsAroundTheCentre) {
+  ShapeRequest r;
+  r.radius_x_m = r.radius_y_m = 0.05;
+  r.speed_m_per_s = 0.2;
+  r.centred = true;
+  r.centre_m = {0.02, -0.03};
+  const auto v = planner.shape(r, false);
+  ASSERT_TRUE(v.accepted) << v.reason;
+  EXPECT_NE(v.reason.find("ramping to its start (x -30.0 mm, y -30.0 mm)"), std::string::npos) << v.reason;
+  EXPECT_EQ(planner.mode(), Mode::kApproach);
+  EXPECT_FALSE(planner.update({}).log_run) << "approaching is not the run";
+  while (planner.mode() == Mode::kApproach) planner.update({});
+  ASSERT_EQ(planner.mode(), Mode::kShape);
+  EXPECT_NEAR(planner.output().position[kX], -0.03, 1e-9);
+  double min_x = 1, max_x = -1, min_y = 1, max_y = -1;
+  while (planner.mode() == Mode::kShape) {
+    const auto& p = planner.update({}).position;
+    EXPECT_TRUE(planner.output().log_run || planner.mode() != Mode::kShape);
+    min_x = std::min(min_x, p[kX]), max_x = std::max(max_x, p[kX]);
+    min_y = std::min(min_y, p[kY]), max_y = std::max(max_y, p[kY]);
+  }
+  EXPECT_NEAR((min_x + max_x) / 2, 0.02, 1e-4);
+  EXPECT_NEAR((min_y + max_y) / 2, -0.03, 1e-4);
+  EXPECT_NEAR(max_x - min_x, 0.1, 1e-4);
+  // Off the stator around its centre: refused before anything moves.
+  r.centre_m = {0.1, 0};
+  EXPECT_FALSE(planner.shape(r, false).accepted);
+}
+
 TEST_F(PlannerTest, RectangleVisitsItsCorners) {
   ShapeRequest r;
   r.kind = ShapeRequest::kRectangle;
