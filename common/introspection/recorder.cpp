@@ -1,5 +1,7 @@
 #include "common/introspection/recorder.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "common/dds/clock.hpp"
@@ -76,7 +78,8 @@ std::map<std::string, TopicRecord> Recorder::totals() const {
   const int64_t now = dds::wall_ns();
   observer_.for_each_tap([&](const std::string& topic, TopicTap& tap) {
     if (!recorded.count(topic)) return;
-    out[topic].dropped = tap.stats(now).lost + tap.health().samples_lost + tap.undecodable();
+    // The sequence gaps the tap counted and DDS's SAMPLE_LOST are the same samples seen twice: the larger of them.
+    out[topic].dropped = std::max<uint64_t>(tap.stats(now).lost, tap.health().samples_lost) + tap.undecodable();
   });
   return out;
 }
