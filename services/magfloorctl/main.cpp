@@ -60,11 +60,15 @@ struct Options {
   std::string severity = "info";
 };
 
+// The installation file --config names, else the one --installation names in the config directories.
+std::string installation_file(const Options& o) {
+  return o.config_file.empty() ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
+                               : o.config_file;
+}
+
 uint32_t resolve_domain(const Options& o) {
   if (o.domain) return *o.domain;
-  const auto file = o.config_file.empty()
-                        ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
-                        : o.config_file;
+  const auto file = installation_file(o);
   return mf::config::load_installation_file(file).network().domain_id();
 }
 
@@ -336,9 +340,7 @@ int send_to_planner(const Options& o, uint32_t domain, mf::msg::CommandKind kind
 int send_to_amplifiers(const Options& o, uint32_t domain, int section, mf::msg::CommandKind kind, const std::string& text) {
   int expected = 1;
   if (section < 0) {
-    const auto file = o.config_file.empty()
-                          ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
-                          : o.config_file;
+    const auto file = installation_file(o);
     expected = mf::config::load_installation_file(file).stator().sections_size();
   }
   return send_command(o, domain, "amplifier", section, expected, kind, mf::planner::Vector6::Zero(), {}, text);
@@ -350,9 +352,7 @@ int land_movers(const Options& o, uint32_t domain) {
   Options all = o;
   all.mover = -1;
   all.timeout_s = std::max(o.timeout_s, 12.0);
-  const auto file = o.config_file.empty()
-                        ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
-                        : o.config_file;
+  const auto file = installation_file(o);
   const int movers = mf::config::load_installation_file(file).movers_size();
   return send_command(all, domain, "controller", -1, movers, mf::msg::CMD_LAND, mf::planner::Vector6::Zero(), {}, "");
 }
@@ -624,9 +624,7 @@ int main(int argc, char** argv) {
         return send_command(o, domain, "controller", -1, 1, mf::msg::CMD_GET_PARAMETER, zero, {}, parameter);
       if (parameter.rfind("planner.", 0) == 0)
         return send_command(o, domain, "planner", -1, 1, mf::msg::CMD_GET_PARAMETER, zero, {}, parameter);
-      const auto file = o.config_file.empty()
-                            ? mf::config::find_installation(o.installation, mf::config::default_config_dirs()).string()
-                            : o.config_file;
+      const auto file = installation_file(o);
       std::string text;
       if (auto why = mf::config::get_parameter(mf::config::load_installation_file(file), parameter, text); !why.empty()) {
         std::fprintf(stderr, "magfloorctl: %s\n", why.c_str());
