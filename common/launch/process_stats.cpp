@@ -22,9 +22,13 @@ std::optional<ProcessSample> sample_process(pid_t pid) {
     std::ifstream in(base + "/task/" + e->d_name + "/schedstat");
     int64_t run_ns = 0;
     if (!(in >> run_ns)) continue;
-    s.cpu_ns += run_ns;
-    ++s.threads;
     const int policy = sched_getscheduler(static_cast<pid_t>(tid));
+    ++s.threads;
+    if (policy == SCHED_IDLE) {  // the keep-awake spinner runs only when its core has nothing else to do
+      s.keep_awake_cpu_ns += run_ns;
+      continue;
+    }
+    s.cpu_ns += run_ns;
     if (policy == SCHED_FIFO || policy == SCHED_RR) s.realtime_cpu_ns += run_ns;
   }
   closedir(dir);

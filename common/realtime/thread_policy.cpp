@@ -97,6 +97,7 @@ const char* thread_class_name(ThreadClass c) {
     case ThreadClass::kLoop: return "loop";
     case ThreadClass::kFeed: return "feed";
     case ThreadClass::kHelper: return "helper";
+    case ThreadClass::kKeepAwake: return "keep-awake";
   }
   return "helper";
 }
@@ -165,7 +166,7 @@ bool ThreadPolicy::realtime_permitted() const {
 Placement ThreadPolicy::apply(pid_t tid, ThreadClass thread_class) {
   Placement p;
   p.thread_class = thread_class;
-  const bool wants_realtime = thread_class != ThreadClass::kHelper;
+  const bool wants_realtime = thread_class == ThreadClass::kLoop || thread_class == ThreadClass::kFeed;
   if (wants_realtime) {
     sched_param param{};
     param.sched_priority = kRealtimePriority;
@@ -204,6 +205,12 @@ Placement ThreadPolicy::place(pid_t tid, const std::string& name, ThreadClass th
   known_.erase(std::remove_if(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; }), known_.end());
   known_.push_back({tid, name, thread_class});
   return p;
+}
+
+void ThreadPolicy::adopt(pid_t tid, const std::string& name, ThreadClass thread_class) {
+  std::lock_guard lock(mutex_);
+  known_.erase(std::remove_if(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; }), known_.end());
+  known_.push_back({tid, name, thread_class});
 }
 
 int ThreadPolicy::settle_unplaced() {

@@ -24,9 +24,11 @@
 
 namespace mf::realtime {
 
-enum class ThreadClass { kLoop, kFeed, kHelper };
+// kKeepAwake: the SCHED_IDLE spinner that keeps a real-time core from halting (core_keep_awake.hpp), not placed
+// by the policy but known to it, so that settle_unplaced() leaves it alone.
+enum class ThreadClass { kLoop, kFeed, kHelper, kKeepAwake };
 
-const char* thread_class_name(ThreadClass c);  // "loop", "feed", "helper"
+const char* thread_class_name(ThreadClass c);  // "loop", "feed", "helper", "keep-awake"
 
 inline constexpr int kRealtimePriority = 80;
 // Helpers stay at normal scheduling, but at this nice value where permitted: Fast DDS's discovery and event threads
@@ -62,6 +64,8 @@ class ThreadPolicy {
 
   // The calling thread joins `thread_class`, under `name` (shown in the table, top and /proc; 15 characters kept).
   Placement enter(const std::string& name, ThreadClass thread_class);
+  // A thread that set its own scheduling (the keep-awake spinner): recorded for the table, never re-placed.
+  void adopt(pid_t tid, const std::string& name, ThreadClass thread_class);
   // Another thread of this process (a DDS receive thread, found by its id).
   Placement place(pid_t tid, const std::string& name, ThreadClass thread_class);
 

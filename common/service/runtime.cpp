@@ -2,6 +2,7 @@
 
 #include "common/dds/reply_cache.hpp"
 
+#include "common/realtime/core_keep_awake.hpp"
 #include "common/realtime/shared_memory_prefault.hpp"
 #include "common/realtime/thread_policy.hpp"
 
@@ -101,6 +102,8 @@ struct Runtime::Impl {
   std::unique_ptr<mf::dds::Writer<mf::msg::LoopReportPubSubType>> loop_writer;
   int64_t next_loop_report_ns = 0;
   mf::realtime::SharedMemoryPrefault shm_prefault;
+  mf::realtime::CoreKeepAwake keep_awake;
+  int64_t next_keep_awake_ns = 0;
   int64_t next_prefault_ns = 0;
   bool prefault_logged = false;
 };
@@ -130,6 +133,17 @@ void prefault_shared_memory(Runtime::Impl& impl) {
     spdlog::info("shared memory: {} segments faulted in ({:.1f} MB), and each new peer's as it comes", r.mappings,
                  static_cast<double>(r.bytes) / (1 << 20));
   impl.prefault_logged = impl.prefault_logged || r.failed || r.mappings;
+}
+
+// Once a second, the real-time cores that no process keeps awake yet (common/realtime/core_keep_awake.hpp).
+void keep_cores_awake(Runtime::Impl& impl) {
+  const int64_t now = mf::dds::monotonic_ns();
+  if (now < impl.next_keep_awake_ns) return;
+  impl.next_keep_awake_ns = now + 1'000'000'000;
+  auto& policy = mf::realtime::ThreadPolicy::instance();
+  if (!mf::realtime::CoreKeepAwake::enabled_by_environment() || !policy.realtime_permitted()) return;
+  for (int cpu : impl.keep_awake.poll(policy.realtime_cpus()))
+    spdlog::info("keeping CPU {} from halting: a SCHED_IDLE spinner takes its idle time (MAGFLOOR_KEEP_AWAKE=off stops it)", cpu);
 }
 
 // Once a second, on the command thread: every loop's lateness (since start and over the last second).
@@ -344,6 +358,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
       }
       report_loops(impl, self->instance_);
       prefault_shared_memory(impl);
+      keep_cores_awake(impl);
       self->participant().check_deadlines(mf::dds::monotonic_ns());
       if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(kDeadlineCheckMs))) continue;
       while (impl.command_reader->take(cmd)) {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <thread>
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Start a MagFloor installation locally, on the simulated plant"};
   app.add_option("--installation", installation, "installation name in deploy/config/")->capture_default_str();
   app.add_option("--config", config_file, "installation file (overrides --installation)");
-  app.add_option("--domain", domain, "DDS domain id (overrides the installation's)");
+  app.add_option("--domain", domain, "DDS domain id (overrides $MAGFLOOR_DOMAIN, which overrides the installation's)");
   app.add_option("--log-level", log_level, "log level of every service")->capture_default_str();
   app.add_option("--root", root, "MagFloor source tree (for deploy/config)");
   app.add_option("--bin-dir", bin_dir, "where the service executables are")->capture_default_str();
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "magfloor up: configuration refused, nothing started: %s\n", e.what());
     return 2;
   }
+  if (const char* env = std::getenv("MAGFLOOR_DOMAIN"); !domain && env && *env) domain = static_cast<uint32_t>(std::atoi(env));
   const uint32_t domain_id = domain.value_or(inst.network().domain_id());
   const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level});
   auto lock = mf::launch::DomainLock::acquire(domain_id, {getpid(), inst.name(), config_file});

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <thread>
 
@@ -68,6 +69,7 @@ std::string installation_file(const Options& o) {
 
 uint32_t resolve_domain(const Options& o) {
   if (o.domain) return *o.domain;
+  if (const char* env = std::getenv("MAGFLOOR_DOMAIN"); env && *env) return static_cast<uint32_t>(std::atoi(env));
   const auto file = installation_file(o);
   return mf::config::load_installation_file(file).network().domain_id();
 }
@@ -503,7 +505,7 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --domain and --timeout may follow the subcommand
   app.add_option("--installation", o.installation, "installation whose DDS domain to use")->capture_default_str();
   app.add_option("--config", o.config_file, "installation file");
-  app.add_option("--domain", o.domain, "DDS domain id (overrides the installation's)");
+  app.add_option("--domain", o.domain, "DDS domain id (overrides $MAGFLOOR_DOMAIN, which overrides the installation's)");
   app.add_option("--timeout", o.timeout_s, "seconds to wait for an answer")->capture_default_str();
   auto* status = app.add_subcommand("status", "one line per mover and per section");
   status->add_flag("--json", o.json, "print JSON");

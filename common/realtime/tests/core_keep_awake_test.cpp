@@ -1,0 +1,91 @@
+#include "common/realtime/core_keep_awake.hpp"
+
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <sched.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "common/realtime/thread_policy.hpp"
+
+namespace mf::realtime {
+namespace {
+
+// The lock files in a directory of this test's own, not a running stack's /dev/shm.
+class CoreKeepAwakeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/mf_keep_awake_XXXXXX";
+    dir_ = mkdtemp(tmpl);
+    setenv("MAGFLOOR_KEEP_AWAKE_DIR", dir_.c_str(), 1);
+  }
+  void TearDown() override {
+    unsetenv("MAGFLOOR_KEEP_AWAKE_DIR");
+    std::filesystem::remove_all(dir_);
+  }
+  std::string dir_;
+};
+
+// The id of this process's thread named mf-keepawake, if there is one.
+std::optional<pid_t> spinner_tid() {
+  for (pid_t tid : own_thread_ids()) {
+    std::ifstream comm("/proc/self/task/" + std::to_string(tid) + "/comm");
+    std::string name;
+    if (std::getline(comm, name) && name == "mf-keepawake") return tid;
+  }
+  return std::nullopt;
+}
+
+std::optional<pid_t> wait_for_spinner() {
+  for (int i = 0; i < 200; ++i) {
+    if (auto t = spinner_tid(); t && sched_getscheduler(*t) == SCHED_IDLE) return t;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return std::nullopt;
+}
+
+TEST_F(CoreKeepAwakeTest, OneSpinnerPerCoreAtIdlePriorityOnThatCoreOnly) {
+  const int cpu = ThreadPolicy::instance().all_cpus().back();
+  CoreKeepAwake keep;
+  EXPECT_EQ(keep.poll({cpu}), std::vector<int>{cpu});
+  EXPECT_EQ(keep.poll({cpu}), std::vector<int>{});  // already spinning: not a second one
+  const auto tid = wait_for_spinner();
+  ASSERT_TRUE(tid.has_value()) << "no SCHED_IDLE thread named mf-keepawake";
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  ASSERT_EQ(sched_getaffinity(*tid, sizeof(set), &set), 0);
+  EXPECT_EQ(CPU_COUNT(&set), 1);
+  EXPECT_TRUE(CPU_ISSET(cpu, &set));
+  EXPECT_NE(ThreadPolicy::instance().table().find("keep-awake"), std::string::npos);
+}
+
+// Another holder of the core's lock (another process on the host) keeps it; when it goes, the next poll takes over.
+TEST_F(CoreKeepAwakeTest, TheCoreGoesToWhoeverPollsAfterItsHolderLeaves) {
+  const int cpu = ThreadPolicy::instance().all_cpus().front();
+  auto first = std::make_unique<CoreKeepAwake>();
+  ASSERT_EQ(first->poll({cpu}), std::vector<int>{cpu});
+  CoreKeepAwake second;
+  EXPECT_EQ(second.poll({cpu}), std::vector<int>{});
+  EXPECT_TRUE(second.held().empty());
+  first.reset();
+  EXPECT_FALSE(spinner_tid().has_value()) << "the spinner outlived its owner";
+  EXPECT_EQ(second.poll({cpu}), std::vector<int>{cpu});
+  EXPECT_EQ(second.held(), std::vector<int>{cpu});
+}
+
+TEST(CoreKeepAwake, OffWhenTheEnvironmentSaysSo) {
+  setenv("MAGFLOOR_KEEP_AWAKE", "off", 1);
+  EXPECT_FALSE(CoreKeepAwake::enabled_by_environment());
+  unsetenv("MAGFLOOR_KEEP_AWAKE");
+  EXPECT_TRUE(CoreKeepAwake::enabled_by_environment());
+}
+
+}  // namespace
+}  // namespace mf::realtime
