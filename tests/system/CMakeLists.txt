@@ -28,3 +28,9 @@ set_tests_properties(multihost_test PROPERTIES FIXTURES_REQUIRED magnetics_table
 # grown by 1 MB after its first minute. Its report is left beside the build.
 add_test(NAME soak_test COMMAND magfloor-soak --minutes 3 --domain 97 --out ${CMAKE_BINARY_DIR}/soak_test.json)
 set_tests_properties(soak_test PROPERTIES FIXTURES_REQUIRED magnetics_table LABELS system TIMEOUT 480)
+
+# Every command of the READMEs' fenced blocks, as printed, against ./magfloor up (issue 26).
+magfloor_gtest(readme_test SOURCES readme_test.cpp DEPS magfloor_test_support LABELS system TIMEOUT 900)
+add_dependencies(readme_test magfloor-launch magfloor-supervisor magfloorctl magfloor-spy magfloor-recorder magfloor-sim
+  magfloor-amplifier magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
+set_tests_properties(readme_test PROPERTIES FIXTURES_REQUIRED magnetics_table)
