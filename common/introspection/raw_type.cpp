@@ -21,7 +21,7 @@ bool is_keyed(const ft::DynamicType_ptr& type) {
   return false;
 }
 
-RawPubSubType::RawPubSubType(const ft::DynamicType_ptr& type) : dynamic_(type) {
+RawPubSubType::RawPubSubType(const ft::DynamicType_ptr& type) : dynamic_(type), fixed_(FixedLayout::of(type)) {
   setName(type->get_name().c_str());
   m_typeSize = 4096;  // the reader's payloads start at this and grow as needed
   m_isGetKeyDefined = is_keyed(type);
@@ -54,7 +54,12 @@ bool RawPubSubType::decode(const RawSample& raw, ft::DynamicData& out, rtps::Ser
 }
 
 bool RawPubSubType::getKey(void* data, rtps::InstanceHandle_t* handle, bool force_md5) {
-  // Only needed when a writer sends no key hash: decode and let the dynamic type compute it.
+  // Fast DDS asks for it on every sample of a keyed topic it receives: read from the bytes where the type allows.
+  uint8_t hash[16];
+  if (!force_md5 && fixed_ && fixed_->key_hash(static_cast<RawSample*>(data)->bytes, hash)) {
+    std::memcpy(static_cast<rtps::octet*>(handle->value), hash, sizeof hash);
+    return true;
+  }
   ft::DynamicData_ptr decoded(ft::DynamicDataFactory::get_instance()->create_data(dynamic_.GetDynamicType()));
   rtps::SerializedPayload_t scratch;
   return decode(*static_cast<RawSample*>(data), *decoded, scratch) && dynamic_.getKey(decoded.get(), handle, force_md5);

@@ -2,11 +2,14 @@
 // A type support that keeps each sample's serialized bytes as they came: the spy counts and times samples without
 // decoding them, and decodes (by the DynamicType) only the ones someone prints or records.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastrtps/types/DynamicPubSubType.h>
 #include <fastrtps/types/DynamicTypePtr.h>
+
+#include "common/introspection/fixed_layout.hpp"
 
 namespace mf::introspection {
 
@@ -33,6 +36,7 @@ class RawPubSubType : public eprosima::fastdds::dds::TopicDataType {
 
  private:
   eprosima::fastrtps::types::DynamicPubSubType dynamic_;
+  std::optional<FixedLayout> fixed_;  // the key hash straight from the bytes, where the type allows it
 };
 
 // True if any member of the struct (or of the structs it derives from) is a @key.

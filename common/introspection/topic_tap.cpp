@@ -1,5 +1,7 @@
 #include "common/introspection/topic_tap.hpp"
 
+#include <optional>
+
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -12,6 +14,7 @@
 
 #include "common/dds/clock.hpp"
 #include "common/introspection/dynamic_fields.hpp"
+#include "common/introspection/fixed_layout.hpp"
 #include "common/introspection/id_text.hpp"
 #include "common/introspection/raw_type.hpp"
 
@@ -110,6 +113,8 @@ void TopicTap::run() {
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
   diagnostics::Fields fields;
   fdds::SampleInfo info;
+  // A fixed-size type is read where its values lie; any other through DynamicData (fixed_layout.hpp).
+  const std::optional<FixedLayout> fixed = raw_ ? FixedLayout::of(type_.type) : std::nullopt;
   while (!stop_) {
     fdds::ConditionSeq active;
     waitset.wait(active, eprosima::fastrtps::Duration_t(0, 100'000'000));
@@ -124,12 +129,14 @@ void TopicTap::run() {
                        instance);
       std::lock_guard lock(consumers_mutex_);
       if (consumers_.empty()) continue;
-      fields.clear();
-      if (raw_ && !raw_->decode(raw, *data, payload)) {
-        ++undecodable_;
-        continue;
+      if (!fixed || !fixed->decode(raw.bytes, fields)) {
+        fields.clear();
+        if (raw_ && !raw_->decode(raw, *data, payload)) {
+          ++undecodable_;
+          continue;
+        }
+        flatten(*data, type_.type, fields);
       }
-      flatten(*data, type_.type, fields);
       const diagnostics::SampleMeta meta{time_ns(info.source_timestamp), time_ns(info.reception_timestamp),
                                          id_text(id.writer_guid()), id.sequence_number().to64long()};
       for (auto& [cid, consumer] : consumers_) consumer(meta, fields);

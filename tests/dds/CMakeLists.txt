@@ -18,3 +18,5 @@ set_target_properties(mf-spy-peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 magfloor_gtest(spy_test SOURCES spy_test.cpp
   DEPS magfloor_dds magfloor_diagnostics magfloor_test_support nlohmann_json::nlohmann_json LABELS service TIMEOUT 240)
 add_dependencies(spy_test mf-spy-peer magfloor-spy magfloor-recorder)
+
+magfloor_gtest(fixed_layout_test SOURCES fixed_layout_test.cpp DEPS magfloor_introspection magfloor_test_support)
