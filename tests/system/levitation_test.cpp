@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <cmath>
@@ -208,6 +210,56 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesRefusesADropAnd
   ASSERT_TRUE(status_->take_latest(s));
   EXPECT_EQ(s.max_abs_current_a(), 0.0f);
   EXPECT_EQ(s.state(), 1) << "drives enabled, not levitating";
+}
+
+// Issue 26: the recorder keeps >= 99.9 % of every 1 kHz topic it is asked for, counted twice: by its own summary,
+// and from the CSV it wrote (each writer's sequence numbers, gaps counted), which does not trust the summary.
+TEST_F(Levitation, TheRecorderKeepsEverySampleOfEveryTopicWhileItLevitates) {
+  ASSERT_TRUE(wait_levitating(0.0, 0.0005, 60s)) << up_->output();
+  const std::string out = "/tmp/mf_recorder_" + std::to_string(test_domain_id());
+  std::filesystem::remove_all(out);
+  Process rec({bin_path("magfloor-recorder"), "--topics", "mf/*", "--out", out, "--domain",
+               std::to_string(test_domain_id()), "--report", "0"});
+  ASSERT_TRUE(rec.wait_for_output("recording", 20s)) << rec.output();
+  std::this_thread::sleep_for(40s);
+  rec.signal(SIGINT);
+  const int status = rec.wait(30s);
+  const std::string summary = rec.output();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the recorder dropped samples or failed:\n" << summary;
+  int fast_topics = 0;
+  const std::regex totals(R"((mf/\S+): (\d+) samples written, (\d+) dropped)");
+  for (auto it = std::sregex_iterator(summary.begin(), summary.end(), totals); it != std::sregex_iterator(); ++it) {
+    const double written = std::stod((*it)[2]), dropped = std::stod((*it)[3]);
+    if (written < 20'000) continue;  // the 1 kHz streams: 40 s of them
+    ++fast_topics;
+    EXPECT_GE(written / (written + dropped), 0.999) << (*it)[1] << ": " << written << " written, " << dropped << " dropped";
+  }
+  EXPECT_GE(fast_topics, 6) << summary;  // camera, pose, truth, coil targets and feedback, controller status
+  // From the file: every writer's sequence numbers of mf/pose, and the gaps between them.
+  std::ifstream csv(out + "/mf_pose.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line)) << "no mf_pose.csv";
+  std::map<std::string, std::pair<long long, long long>> first_last;
+  std::map<std::string, long long> rows;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_GE(cells.size(), 4u) << line;
+    const long long seq = std::stoll(cells[3]);  // source_timestamp_ns, reception_timestamp_ns, writer_guid, sequence
+    auto [at, fresh] = first_last.try_emplace(cells[2], seq, seq);
+    at->second.first = std::min(at->second.first, seq);
+    at->second.second = std::max(at->second.second, seq);
+    ++rows[cells[2]];
+  }
+  ASSERT_FALSE(rows.empty());
+  for (const auto& [writer, span] : first_last) {
+    const double expected = static_cast<double>(span.second - span.first + 1);
+    EXPECT_GE(static_cast<double>(rows[writer]) / expected, 0.999) << writer << ": " << rows[writer] << " rows of "
+                                                                   << expected << " sequence numbers";
+    EXPECT_GT(expected, 20'000);
+  }
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
