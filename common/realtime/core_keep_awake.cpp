@@ -19,13 +19,15 @@ namespace {
 
 void spin(int cpu, const std::atomic<bool>& stop) {
   pthread_setname_np(pthread_self(), "mf-keepawake");
+  // Known to the policy first, then placed: a settle_unplaced() before this made it a helper, which the lines
+  // below undo; one after leaves it alone. Placed first and known after, a settle in between would leave a
+  // busy loop at a helper's nice -10 on every core.
+  ThreadPolicy::instance().adopt(static_cast<pid_t>(syscall(SYS_gettid)), "mf-keepawake", ThreadClass::kKeepAwake);
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
-  sched_setaffinity(0, sizeof(set), &set);
   sched_param param{};
-  sched_setscheduler(0, SCHED_IDLE, &param);
-  ThreadPolicy::instance().adopt(static_cast<pid_t>(syscall(SYS_gettid)), "mf-keepawake", ThreadClass::kKeepAwake);
+  if (sched_setscheduler(0, SCHED_IDLE, &param) != 0 || sched_setaffinity(0, sizeof(set), &set) != 0) return;
   // Plain work, no pause instruction: a hypervisor takes a run of pauses for a vCPU spinning on a lock and
   // deschedules it (pause-loop exiting), the very stall this is here to prevent (measured: with pauses, 3 of 3
   // MagFloor lifts still shut off; with a plain loop, 3 of 3 held).

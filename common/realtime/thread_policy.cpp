@@ -217,7 +217,9 @@ int ThreadPolicy::settle_unplaced() {
   std::lock_guard lock(mutex_);
   std::vector<pid_t> unplaced;
   for (pid_t tid : own_thread_ids())
-    if (std::none_of(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; })) unplaced.push_back(tid);
+    if (std::none_of(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; }) &&
+        sched_getscheduler(tid) != SCHED_IDLE)  // a keep-awake spinner is never made a helper
+      unplaced.push_back(tid);
   int moved = 0;
   for (pid_t tid : unplaced) {
     const std::string before = scheduling_of(tid) + cpu_list_text(affinity_of(tid));

@@ -66,6 +66,25 @@ TEST_F(CoreKeepAwakeTest, OneSpinnerPerCoreAtIdlePriorityOnThatCoreOnly) {
   EXPECT_NE(ThreadPolicy::instance().table().find("keep-awake"), std::string::npos);
 }
 
+// A service settles its unplaced threads as helpers (nice -10, every core) while the spinner may just be starting:
+// whatever the order, the spinner ends at idle priority on its core, never a busy loop at a helper's priority.
+TEST_F(CoreKeepAwakeTest, SettlingTheProcesssThreadsNeverMakesTheSpinnerAHelper) {
+  const int cpu = ThreadPolicy::instance().all_cpus().back();
+  for (int round = 0; round < 40; ++round) {
+    CoreKeepAwake keep;
+    ASSERT_EQ(keep.poll({cpu}), std::vector<int>{cpu});
+    for (int i = 0; i < 3; ++i) ThreadPolicy::instance().settle_unplaced();
+    const auto tid = wait_for_spinner();
+    ASSERT_TRUE(tid.has_value()) << "round " << round;
+    ThreadPolicy::instance().settle_unplaced();
+    EXPECT_EQ(sched_getscheduler(*tid), SCHED_IDLE) << "round " << round;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    ASSERT_EQ(sched_getaffinity(*tid, sizeof(set), &set), 0);
+    EXPECT_EQ(CPU_COUNT(&set), 1) << "round " << round;
+  }
+}
+
 // Another holder of the core's lock (another process on the host) keeps it; when it goes, the next poll takes over.
 TEST_F(CoreKeepAwakeTest, TheCoreGoesToWhoeverPollsAfterItsHolderLeaves) {
   const int cpu = ThreadPolicy::instance().all_cpus().front();
