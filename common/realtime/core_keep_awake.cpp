@@ -23,11 +23,16 @@ void spin(int cpu, const std::atomic<bool>& stop) {
   // below undo; one after leaves it alone. Placed first and known after, a settle in between would leave a
   // busy loop at a helper's nice -10 on every core.
   ThreadPolicy::instance().adopt(static_cast<pid_t>(syscall(SYS_gettid)), "mf-keepawake", ThreadClass::kKeepAwake);
+  // Everything that can take a kernel lock (the move to its core, its stack's pages) while it still runs at a
+  // helper's priority; idle priority last, after which it only spins: a thread at idle priority preempted inside
+  // a page fault would hold the process's memory map lock against every other thread's mmap.
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0) return;
+  ThreadPolicy::prefault_stack(64 * 1024);
   sched_param param{};
-  if (sched_setscheduler(0, SCHED_IDLE, &param) != 0 || sched_setaffinity(0, sizeof(set), &set) != 0) return;
+  if (sched_setscheduler(0, SCHED_IDLE, &param) != 0) return;
   // Plain work, no pause instruction: a hypervisor takes a run of pauses for a vCPU spinning on a lock and
   // deschedules it (pause-loop exiting), the very stall this is here to prevent (measured: with pauses, 3 of 3
   // MagFloor lifts still shut off; with a plain loop, 3 of 3 held).

@@ -91,6 +91,7 @@ struct Runtime::Impl {
   std::function<CommandResult(const mf::msg::Command&)> handler;
   mf::msg::ServiceState state_msg;
   std::atomic<int64_t> table_due_ns{0};  // when the command thread logs the thread table, once
+  bool table_logged = false;             // the service is active and its threads placed
   struct Loop {
     std::string name;
     double period_s;
@@ -138,7 +139,8 @@ void prefault_shared_memory(Runtime::Impl& impl) {
 // Once a second, the real-time cores that no process keeps awake yet (common/realtime/core_keep_awake.hpp).
 void keep_cores_awake(Runtime::Impl& impl) {
   const int64_t now = mf::dds::monotonic_ns();
-  if (now < impl.next_keep_awake_ns) return;
+  // Only once the service is up and its threads placed (the table logged): nothing of its start-up beside it.
+  if (now < impl.next_keep_awake_ns || !impl.table_logged) return;
   impl.next_keep_awake_ns = now + 1'000'000'000;
   auto& policy = mf::realtime::ThreadPolicy::instance();
   if (!mf::realtime::CoreKeepAwake::enabled_by_environment() || !policy.realtime_permitted()) return;
@@ -354,6 +356,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     while (!self->stop_requested()) {
       if (const int64_t due = impl.table_due_ns.load(); due > 0 && mf::dds::monotonic_ns() > due) {
         impl.table_due_ns = 0;
+        impl.table_logged = true;
         spdlog::info("threads:\n{}", mf::realtime::ThreadPolicy::instance().table());
       }
       report_loops(impl, self->instance_);
