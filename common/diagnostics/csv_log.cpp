@@ -93,6 +93,17 @@ uint64_t CsvLog::rows(const std::string& topic) const {
 
 std::vector<std::filesystem::path> CsvLog::files() const { return written_; }
 
+std::vector<std::string> CsvLog::topics() const {
+  std::vector<std::string> out;
+  for (const auto& [topic, file] : files_) out.push_back(topic);
+  return out;
+}
+
+std::vector<std::string> CsvLog::columns(const std::string& topic) const {
+  auto it = files_.find(topic);
+  return it == files_.end() ? std::vector<std::string>{} : it->second.columns;
+}
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells(1);
   bool quoted = false;

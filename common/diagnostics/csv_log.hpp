@@ -36,6 +36,9 @@ class CsvLog {
   void flush();
 
   uint64_t rows(const std::string& topic) const;
+  std::vector<std::string> topics() const;
+  // The field paths of the topic's current file (its header after the meta columns).
+  std::vector<std::string> columns(const std::string& topic) const;
   std::vector<std::filesystem::path> files() const;  // every file written, in order
   const std::filesystem::path& directory() const { return directory_; }
 

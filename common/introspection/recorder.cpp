@@ -2,10 +2,15 @@
 
 #include <algorithm>
 
+#include <fstream>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "common/dds/clock.hpp"
 #include "common/dds/topics.hpp"
+#include "common/diagnostics/column_units.hpp"
+#include "common/translate/enum_legend.hpp"
 
 namespace mf::introspection {
 
@@ -46,9 +51,11 @@ void Recorder::on_planner_state(const diagnostics::Fields& fields) {
   std::lock_guard lock(mutex_);
   if (on && (!log_ || id != current_run_)) {
     current_run_ = id;
+    if (log_) write_sidecars(*log_);
     log_ = std::make_unique<diagnostics::CsvLog>(options_.out_dir / fmt::format("run-{}", id), options_.max_file_bytes);
     ++runs_started_;
   } else if (!on && log_) {
+    write_sidecars(*log_);
     log_.reset();  // flushes and closes
   }
 }
@@ -67,6 +74,16 @@ void Recorder::poll() {
   if (log_) log_->flush();
 }
 
+std::map<std::string, uint64_t> Recorder::dropped_by_topic() const {
+  std::map<std::string, uint64_t> out;
+  const int64_t now = dds::wall_ns();
+  observer_.for_each_tap([&](const std::string& topic, TopicTap& tap) {
+    // The sequence gaps the tap counted and DDS's SAMPLE_LOST are the same samples seen twice: the larger of them.
+    out[topic] = std::max<uint64_t>(tap.stats(now).lost, tap.health().samples_lost) + tap.undecodable();
+  });
+  return out;
+}
+
 std::map<std::string, TopicRecord> Recorder::totals() const {
   std::map<std::string, TopicRecord> out;
   std::set<std::string> recorded;
@@ -75,13 +92,32 @@ std::map<std::string, TopicRecord> Recorder::totals() const {
     out = totals_;
     recorded = recorded_;
   }
-  const int64_t now = dds::wall_ns();
-  observer_.for_each_tap([&](const std::string& topic, TopicTap& tap) {
-    if (!recorded.count(topic)) return;
-    // The sequence gaps the tap counted and DDS's SAMPLE_LOST are the same samples seen twice: the larger of them.
-    out[topic].dropped = std::max<uint64_t>(tap.stats(now).lost, tap.health().samples_lost) + tap.undecodable();
-  });
+  for (const auto& [topic, dropped] : dropped_by_topic())
+    if (recorded.count(topic)) out[topic].dropped = dropped;
   return out;
+}
+
+void Recorder::write_sidecars(const diagnostics::CsvLog& log) const {
+  const auto dropped = dropped_by_topic();
+  for (const std::string& topic : log.topics()) {
+    const std::string stem = diagnostics::topic_file_stem(topic);
+    nlohmann::json meta;
+    meta["topic"] = topic;
+    meta["rows"] = log.rows(topic);
+    meta["dropped"] = dropped.count(topic) ? dropped.at(topic) : 0;
+    meta["files"] = nlohmann::json::array();
+    for (const auto& f : log.files())
+      if (f.filename().string().rfind(stem + ".", 0) == 0) meta["files"].push_back(f.filename().string());
+    auto& columns = meta["columns"] = nlohmann::json::array();
+    for (const char* c : diagnostics::kCsvMetaColumns)
+      columns.push_back({{"name", c}, {"unit", diagnostics::column_unit(c)}});
+    for (const std::string& c : log.columns(topic)) {
+      nlohmann::json col{{"name", c}, {"unit", diagnostics::column_unit(c)}};
+      if (const std::string legend = translate::enum_legend(topic, c); !legend.empty()) col["legend"] = legend;
+      columns.push_back(std::move(col));
+    }
+    std::ofstream(log.directory() / (stem + ".meta.json")) << meta.dump(2) << "\n";
+  }
 }
 
 std::string Recorder::summary() const {
@@ -93,6 +129,7 @@ std::string Recorder::summary() const {
 
 void Recorder::close() {
   std::lock_guard lock(mutex_);
+  if (log_) write_sidecars(*log_);
   log_.reset();
 }
 

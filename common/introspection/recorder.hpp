@@ -49,6 +49,10 @@ class Recorder {
  private:
   void on_sample(const std::string& topic, const diagnostics::SampleMeta& meta, const diagnostics::Fields& fields);
   void on_planner_state(const diagnostics::Fields& fields);
+  // Beside each topic's CSV, <stem>.meta.json: rows, drops (counted once), files, and every column's unit and, for
+  // an enumerated one, what its numbers mean. Under mutex_, before `log` closes.
+  void write_sidecars(const diagnostics::CsvLog& log) const;
+  std::map<std::string, uint64_t> dropped_by_topic() const;  // takes no lock of the recorder's
 
   RecorderOptions options_;
   DomainObserver observer_;

@@ -259,6 +259,20 @@ TEST_F(Levitation, TheRecorderKeepsEverySampleOfEveryTopicWhileItLevitates) {
                                                                    << expected << " sequence numbers";
     EXPECT_GT(expected, 20'000);
   }
+  // The sidecar: the drops counted once (as the summary says), every column's unit, the enums' meaning.
+  std::ifstream meta_file(out + "/mf_coil_feedback.meta.json");
+  ASSERT_TRUE(meta_file.good()) << "no mf_coil_feedback.meta.json";
+  const auto meta = nlohmann::json::parse(meta_file);
+  EXPECT_EQ(meta.at("topic"), "mf/coil_feedback");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(summary, m, std::regex(R"(mf/coil_feedback: (\d+) samples written, (\d+) dropped)")));
+  EXPECT_EQ(meta.at("rows").get<long long>(), std::stoll(m[1]));
+  EXPECT_EQ(meta.at("dropped").get<long long>(), std::stoll(m[2]));
+  std::map<std::string, nlohmann::json> columns;
+  for (const auto& c : meta.at("columns")) columns[c.at("name").get<std::string>()] = c;
+  EXPECT_EQ(columns["measured_current_a[0]"].value("unit", ""), "A");
+  EXPECT_EQ(columns["stamp.measured_ns"].value("unit", ""), "ns");
+  EXPECT_NE(columns["state"].value("legend", "").find("1 active"), std::string::npos) << columns["state"].dump();
   std::filesystem::remove_all(out);
 }
 
