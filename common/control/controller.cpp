@@ -50,6 +50,7 @@ void Controller::configure(const ControllerSettings& s, const mf::magnetics::Har
   cycles_since_report_.assign(section_ids_.size(), 0);
   engaged_.assign(section_ids_.size(), false);
   engaged_cycles_.assign(section_ids_.size(), 0);
+  followed_.assign(section_ids_.size(), false);
   commands_.assign(section_ids_.size(), SectionCommand{});
   release_left_.assign(section_ids_.size(), 0);
   slot_of_id_.assign(kMaxSectionId, -1);
@@ -71,6 +72,7 @@ void Controller::set_section_report(int section_id, SectionReport report, bool d
   reports_[slot] = report;
   drives_enabled_[slot] = drives_enabled;
   cycles_since_report_[slot] = 0;
+  if (report == SectionReport::kActive && engaged_[slot]) followed_[slot] = true;
 }
 
 std::string Controller::enable_drives() {
@@ -193,7 +195,11 @@ void Controller::set_estimator_enabled(bool on) {
 Shutoff Controller::section_failure(size_t k, bool silent) const {
   if (silent) return Shutoff::kSectionSilent;
   if (reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault) return Shutoff::kSectionFault;
-  if (!drives_enabled_[k] || reports_[k] == SectionReport::kIdle || reports_[k] == SectionReport::kSelfTest)
+  if (!drives_enabled_[k]) return Shutoff::kSectionNotDriving;
+  // Idle or in its self-test: after it has followed the targets, it stopped; before, its first report since them
+  // may still be on its way (a loaded host took 11 ms at a lift), and it has the report timeout to send it.
+  const bool not_following = reports_[k] == SectionReport::kIdle || reports_[k] == SectionReport::kSelfTest;
+  if (not_following && (followed_[k] || engaged_cycles_[k] > s_.safety.section_silent_cycles))
     return Shutoff::kSectionNotDriving;
   return Shutoff::kNone;
 }
@@ -233,11 +239,13 @@ void Controller::plan_sections(bool energise) {
     if (has_active) {
       c.publish = c.enable = true;
       engaged_cycles_[k] = engaged_[k] ? engaged_cycles_[k] + 1 : 1;
+      if (!engaged_[k]) followed_[k] = false;
       engaged_[k] = true;
       release_left_[k] = kReleaseCycles;
     } else if (engaged_[k] || release_left_[k] > 0) {
       engaged_[k] = false;  // left behind, or the controller stopped: 0 A and enable low
       engaged_cycles_[k] = 0;
+      followed_[k] = false;
       c.publish = true;
       c.enable = false;
       --release_left_[k];

@@ -165,6 +165,7 @@ class Controller {
   std::vector<int> cycles_since_report_;  // per section slot; reset by set_section_report
   std::vector<bool> engaged_;
   std::vector<int> engaged_cycles_;  // cycles each section has been engaged without a break
+  std::vector<bool> followed_;       // the section reported active since it was engaged
   std::vector<int> release_left_;
   std::vector<int> slot_of_id_;
   std::vector<SectionCommand> commands_;

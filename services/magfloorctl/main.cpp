@@ -175,7 +175,9 @@ std::vector<std::string> missing_services(const mf::status::SystemStatus& s, con
 }
 
 // Waits for the supervisor's installation sample, then until every service of its launch plan has said its state
-// and every mover and section reported, 1 s at most; who is still missing is in `missing`.
+// and every mover and section reported, up to the timeout: a healthy stack is complete in well under a second,
+// and on a loaded host a late state is waited for rather than reported missing. Who is still missing is in
+// `missing`.
 bool collect(StatusReaders& r, mf::status::SystemStatus& s, std::chrono::milliseconds timeout,
              std::vector<std::string>* missing = nullptr) {
   const auto until = std::chrono::steady_clock::now() + timeout;
@@ -190,8 +192,7 @@ bool collect(StatusReaders& r, mf::status::SystemStatus& s, std::chrono::millise
                   std::all_of(s.movers.begin(), s.movers.end(), [](const auto& m) { return m.second.has_controller; });
     return movers && static_cast<int>(s.sections.size()) >= s.installation->sections && missing_services(s, expected).empty();
   };
-  const auto settle_until = std::min(until, std::chrono::steady_clock::now() + 1s);
-  while (!complete() && std::chrono::steady_clock::now() < settle_until) {
+  while (!complete() && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(20ms);
     r.drain(s);
   }
@@ -212,10 +213,16 @@ int cmd_status(const Options& o, uint32_t domain) {
   std::vector<std::string> missing;
   if (!collect(readers, status, timeout_of(o), &missing)) return no_answer(domain, o);
   if (!o.watch) {
+    if (o.json) {
+      auto j = mf::status::render_json(status);
+      j["missing"] = missing;  // launch-plan services that said no state within the timeout
+      std::printf("%s\n", j.dump().c_str());
+      return 0;
+    }
     print_status(status, o);
-    if (!missing.empty() && !o.json)
-      std::printf("missing: %s (no state from them within 1 s of the installation's)\n",
-                  fmt::format("{}", fmt::join(missing, ", ")).c_str());
+    if (!missing.empty())
+      std::printf("missing: %s (no state from them within %.1f s)\n", fmt::format("{}", fmt::join(missing, ", ")).c_str(),
+                  o.timeout_s);
     return 0;
   }
   stop_on_interrupt();

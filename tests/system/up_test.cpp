@@ -88,6 +88,9 @@ TEST_F(UpTest, UpAnswersStatusAndPingThenStopsCleanly) {
   ASSERT_FALSE(sup.is_null()) << j.dump();
   EXPECT_EQ(sup["state"], "active");
   EXPECT_EQ(sup["pid"], supervisor);
+  // Who the launch plan has that said nothing: nobody here.
+  ASSERT_TRUE(j.contains("missing")) << j.dump();
+  EXPECT_TRUE(j["missing"].is_array() && j["missing"].empty()) << j["missing"].dump();
 
   const auto ping = ctl({"ping", "--timeout", "5"});
   EXPECT_EQ(ping.exit_code, 0) << ping.output;

@@ -194,6 +194,22 @@ TEST_F(ControllerTest, AnEngagedSectionThatStopsDrivingShutsOffSayingSo) {
   }
 }
 
+// At a lift the section's first report since the targets may come late on a loaded host: idle until then is not
+// yet a failure, for as long as the report timeout gives it; idle past it is.
+TEST_F(ControllerTest, ASectionJustEngagedHasTheReportTimeoutToSayItFollows) {
+  section_report_ = SectionReport::kIdle;
+  levitate();
+  for (int i = 1; i < settings_.safety.section_silent_cycles; ++i)
+    ASSERT_EQ(step().shutoff, Shutoff::kNone) << "cycle " << i;
+  int cycles = 0;
+  while (c_.output().state != ControllerState::kShutOff && cycles < 5) {
+    step();
+    ++cycles;
+  }
+  EXPECT_EQ(c_.output().shutoff, Shutoff::kSectionNotDriving);
+  EXPECT_LE(cycles, 3);
+}
+
 TEST_F(ControllerTest, EnableNamesAFaultedSectionAndTheCommandThatClearsIt) {
   step();
   section_report_ = SectionReport::kFault;
