@@ -6,12 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/config/domain_environment.hpp"
 #include "common/dds/participant.hpp"
 
 namespace mf::service {
 
 inline void add_dds_options(CLI::App& app, dds::ParticipantOptions& o) {
-  if (const char* d = std::getenv("MAGFLOOR_DOMAIN"); d && *d) o.domain_id = static_cast<uint32_t>(std::atoi(d));
+  if (const auto d = config::domain_from_environment()) o.domain_id = *d;
   if (const char* p = std::getenv("MAGFLOOR_DDS_PROFILE"); p && *p) o.profile = p;
   if (const char* s = std::getenv("MAGFLOOR_DISCOVERY_SERVER"); s && *s) o.discovery_server = s;
   app.add_option("--domain", o.domain_id, "DDS domain id ($MAGFLOOR_DOMAIN)")->capture_default_str();

@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <thread>
@@ -16,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "common/config/domain_environment.hpp"
 #include "common/config/loader.hpp"
 #include "common/launch/client_slots.hpp"
 #include "common/launch/domain_lock.hpp"
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "magfloor up: configuration refused, nothing started: %s\n", e.what());
     return 2;
   }
-  if (const char* env = std::getenv("MAGFLOOR_DOMAIN"); !domain && env && *env) domain = static_cast<uint32_t>(std::atoi(env));
+  if (!domain) domain = mf::config::domain_from_environment();
   const uint32_t domain_id = domain.value_or(inst.network().domain_id());
   const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level});
   auto lock = mf::launch::DomainLock::acquire(domain_id, {getpid(), inst.name(), config_file});

@@ -23,6 +23,7 @@
 
 #include "coilsPubSubTypes.h"
 #include "commandPubSubTypes.h"
+#include "common/config/domain_environment.hpp"
 #include "common/config/loader.hpp"
 #include "common/config/parameters.hpp"
 #include "common/launch/launch_plan.hpp"
@@ -69,7 +70,7 @@ std::string installation_file(const Options& o) {
 
 uint32_t resolve_domain(const Options& o) {
   if (o.domain) return *o.domain;
-  if (const char* env = std::getenv("MAGFLOOR_DOMAIN"); env && *env) return static_cast<uint32_t>(std::atoi(env));
+  if (const auto env = mf::config::domain_from_environment()) return *env;
   const auto file = installation_file(o);
   return mf::config::load_installation_file(file).network().domain_id();
 }
