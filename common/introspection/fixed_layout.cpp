@@ -41,6 +41,9 @@ uint32_t size_of(Kind k) {
   return 1;
 }
 
+// XCDR1 aligns a primitive to its own size (8 at most), from the start of its stream.
+uint32_t aligned(uint32_t offset, uint32_t size) { return (offset + size - 1) / size * size; }
+
 ft::DynamicType_ptr resolve_alias(ft::DynamicType_ptr t) {
   while (t && t->get_kind() == ft::TK_ALIAS) t = t->get_descriptor()->get_base_type();
   return t;
@@ -83,10 +86,10 @@ struct FixedLayoutBuilder {
   FixedLayout layout;
   uint32_t offset = 0;
 
-  // XCDR1: a primitive is aligned to its own size, 8 at most, from the end of the encapsulation header.
+  // Offsets from the end of the encapsulation header, where the payload's stream starts.
   bool add_scalar(Kind k, const std::string& path) {
     const uint32_t size = size_of(k);
-    offset = (offset + size - 1) / size * size;
+    offset = aligned(offset, size);
     layout.columns_.push_back({path, k, offset});
     offset += size;
     return true;
@@ -133,27 +136,25 @@ std::optional<FixedLayout> FixedLayout::of(const ft::DynamicType_ptr& type) {
   return std::move(b.layout);
 }
 
-bool FixedLayout::valid_payload(const std::vector<uint8_t>& bytes, bool& swap) const {
+bool FixedLayout::valid_payload(const std::vector<uint8_t>& bytes, bool& little) const {
   // The encapsulation: 0x0000 plain CDR big-endian, 0x0001 little-endian; the payload may be padded to 4 bytes.
   if (bytes.size() < 4 + size_ || bytes.size() > 4 + size_ + 8 || bytes[0] != 0 || bytes[1] > 1) return false;
-  const bool little = bytes[1] == 1;
-  swap = little != (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__);
+  little = bytes[1] == 1;
   return true;
 }
 
 bool FixedLayout::key_hash(const std::vector<uint8_t>& bytes, uint8_t (&hash)[16]) const {
-  bool swap = false;
-  if (key_columns_.empty() || !key_supported_ || !valid_payload(bytes, swap)) return false;
+  bool little = false;
+  if (key_columns_.empty() || !key_supported_ || !valid_payload(bytes, little)) return false;
   uint8_t key[16] = {};
   uint32_t at = 0;
   for (size_t i : key_columns_) {
     const Column& c = columns_[i];
     const uint32_t size = size_of(c.kind);
-    at = (at + size - 1) / size * size;  // the key's own CDR stream, aligned from its start
+    at = aligned(at, size);  // the key's own big-endian stream
     if (at + size > sizeof key) return false;  // over 16 bytes: the writer hashed it by MD5
     const uint8_t* src = bytes.data() + 4 + c.offset;
-    const bool source_big = !swap == (__BYTE_ORDER__ == __ORDER_BIG_ENDIAN__);
-    for (uint32_t b = 0; b < size; ++b) key[at + b] = source_big ? src[b] : src[size - 1 - b];
+    for (uint32_t b = 0; b < size; ++b) key[at + b] = little ? src[size - 1 - b] : src[b];
     at += size;
   }
   std::memcpy(hash, key, sizeof key);
@@ -161,8 +162,9 @@ bool FixedLayout::key_hash(const std::vector<uint8_t>& bytes, uint8_t (&hash)[16
 }
 
 bool FixedLayout::decode(const std::vector<uint8_t>& bytes, diagnostics::Fields& out) const {
-  bool swap = false;
-  if (!valid_payload(bytes, swap)) return false;
+  bool little = false;
+  if (!valid_payload(bytes, little)) return false;
+  const bool swap = little != (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__);
   const uint8_t* body = bytes.data() + 4;
   const bool same_shape = out.size() == columns_.size() && (out.empty() || out.front().path == columns_.front().path);
   if (!same_shape) {

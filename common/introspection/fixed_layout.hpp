@@ -44,7 +44,8 @@ class FixedLayout {
   };
 
  private:
-  bool valid_payload(const std::vector<uint8_t>& bytes, bool& swap) const;
+  // Plain CDR of this size; `little`: its byte order.
+  bool valid_payload(const std::vector<uint8_t>& bytes, bool& little) const;
 
   std::vector<Column> columns_;
   std::vector<size_t> key_columns_;  // indexes into columns_, in declaration order

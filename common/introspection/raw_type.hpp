@@ -33,10 +33,12 @@ class RawPubSubType : public eprosima::fastdds::dds::TopicDataType {
   // not decode.
   bool decode(const RawSample& raw, eprosima::fastrtps::types::DynamicData& out,
               eprosima::fastrtps::rtps::SerializedPayload_t& scratch);
+  // The type's plain-CDR reading plan (fixed_layout.hpp), or nullptr if its samples can differ in size or shape.
+  const FixedLayout* fixed_layout() const { return fixed_ ? &*fixed_ : nullptr; }
 
  private:
   eprosima::fastrtps::types::DynamicPubSubType dynamic_;
-  std::optional<FixedLayout> fixed_;  // the key hash straight from the bytes, where the type allows it
+  std::optional<FixedLayout> fixed_;  // its key hash and its values straight from the bytes, where the type allows
 };
 
 // True if any member of the struct (or of the structs it derives from) is a @key.

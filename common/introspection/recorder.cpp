@@ -1,7 +1,6 @@
 #include "common/introspection/recorder.hpp"
 
 #include <algorithm>
-
 #include <fstream>
 
 #include <fmt/format.h>

@@ -1,7 +1,5 @@
 #include "common/introspection/topic_tap.hpp"
 
-#include <optional>
-
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -14,7 +12,6 @@
 
 #include "common/dds/clock.hpp"
 #include "common/introspection/dynamic_fields.hpp"
-#include "common/introspection/fixed_layout.hpp"
 #include "common/introspection/id_text.hpp"
 #include "common/introspection/raw_type.hpp"
 
@@ -114,7 +111,7 @@ void TopicTap::run() {
   diagnostics::Fields fields;
   fdds::SampleInfo info;
   // A fixed-size type is read where its values lie; any other through DynamicData (fixed_layout.hpp).
-  const std::optional<FixedLayout> fixed = raw_ ? FixedLayout::of(type_.type) : std::nullopt;
+  const FixedLayout* fixed = raw_ ? raw_->fixed_layout() : nullptr;
   while (!stop_) {
     fdds::ConditionSeq active;
     waitset.wait(active, eprosima::fastrtps::Duration_t(0, 100'000'000));

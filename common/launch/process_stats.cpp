@@ -24,10 +24,7 @@ std::optional<ProcessSample> sample_process(pid_t pid) {
     if (!(in >> run_ns)) continue;
     const int policy = sched_getscheduler(static_cast<pid_t>(tid));
     ++s.threads;
-    if (policy == SCHED_IDLE) {  // the keep-awake spinner runs only when its core has nothing else to do
-      s.keep_awake_cpu_ns += run_ns;
-      continue;
-    }
+    if (policy == SCHED_IDLE) continue;  // the keep-awake spinner runs only when its core has nothing else to do
     s.cpu_ns += run_ns;
     if (policy == SCHED_FIFO || policy == SCHED_RR) s.realtime_cpu_ns += run_ns;
   }

@@ -10,8 +10,7 @@
 namespace mf::launch {
 
 struct ProcessSample {
-  int64_t cpu_ns = 0;           // every thread's run time so far but a keep-awake spinner's
-  int64_t keep_awake_cpu_ns = 0;  // a SCHED_IDLE keep-awake spinner's (common/realtime/core_keep_awake.hpp): idle time
+  int64_t cpu_ns = 0;           // every thread's run time so far but a SCHED_IDLE keep-awake spinner's (core_keep_awake.hpp)
   int64_t realtime_cpu_ns = 0;  // the SCHED_FIFO / SCHED_RR threads' share of it
   int64_t rss_kb = 0;
   int threads = 0;
