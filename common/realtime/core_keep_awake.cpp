@@ -33,9 +33,8 @@ void spin(int cpu, const std::atomic<bool>& stop) {
   ThreadPolicy::prefault_stack(64 * 1024);
   sched_param param{};
   if (sched_setscheduler(0, SCHED_IDLE, &param) != 0) return;
-  // Plain work, no pause instruction: a hypervisor takes a run of pauses for a vCPU spinning on a lock and
-  // deschedules it (pause-loop exiting), the very stall this is here to prevent (measured: with pauses, 3 of 3
-  // MagFloor lifts still shut off; with a plain loop, 3 of 3 held).
+  // Plain work, no pause instruction: a hypervisor may take a run of pauses for a vCPU spinning on a lock and
+  // deschedule it (pause-loop exiting), the very stall this is here to prevent.
   volatile uint64_t spins = 0;
   while (!stop.load(std::memory_order_relaxed))
     for (int i = 0; i < 1024; ++i) spins = spins + 1;

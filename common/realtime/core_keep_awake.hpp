@@ -1,10 +1,12 @@
 #pragma once
 // Keeps each real-time core from halting when it has nothing to run: one SCHED_IDLE thread per core spins (plain
-// instructions, no pause: see the .cpp), so that the core is never idle (what idle=poll does on a real-time host) and yields at once
-// to any other thread. Why: on this project's virtual machines a halted vCPU is woken late by its host. Measured
-// with `perf sched timehist -C 1` under the 16-process MagFloor stack: once a second the real-time core sat idle
-// for 20-27 ms while its fieldbus loops had been woken 44 ms earlier, and the mover shut off at lift in 3 of 3
-// starts; with a spinner on the core, 3 of 3 held. A halt costs wake-up latency on bare metal too (C-states).
+// instructions, no pause: see the .cpp), so that the core is never idle (what idle=poll does on a real-time host)
+// and yields at once to any other thread. Why: on this project's virtual machines a halted vCPU is woken late by
+// its host. Measured with `perf sched timehist -C 1` under the 16-process MagFloor stack: once a second the
+// real-time core sat idle for 20-27 ms while its fieldbus loops had been woken 44 ms earlier. With a spinner,
+// cyclictest on that core went from 50 us mean / 7.9 ms worst to 26 us / 2.0 ms, and the prototype soak's loop
+// lateness p99 from 304-386 us to 136-282 us. (It does not make the MagFloor hold: see issue 17's note.) A halt
+// costs wake-up latency on bare metal too (C-states).
 // One spinner per core per host: whichever process holds the core's lock file (flock on /dev/shm) runs it, and
 // when that process goes another takes over at its next poll(). MAGFLOOR_KEEP_AWAKE=off turns it off.
 #include <atomic>
