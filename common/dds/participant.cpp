@@ -151,7 +151,9 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   // measured with seven idle participants: 104 a second on each one's discovery port, 9 with the client).
   qos.wire_protocol().builtin.typelookup_config.use_server = true;
   qos.wire_protocol().builtin.typelookup_config.use_client = true;
-  participant_ = factory->create_participant(options.domain_id, qos, options.listener, fdds::StatusMask::none());
+  fdds::DomainParticipantListener* listener = options.listener;
+  if (!listener && !options.client) listener = (peer_log_ = std::make_unique<PeerLog>(name_)).get();
+  participant_ = factory->create_participant(options.domain_id, qos, listener, fdds::StatusMask::none());
   if (!participant_)
     throw DdsError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +
                    " with profile '" + options.profile + "'");

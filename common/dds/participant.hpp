@@ -11,6 +11,7 @@
 #include <sys/types.h>
 #include <vector>
 
+#include "common/dds/peer_log.hpp"
 #include "common/launch/client_slots.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -118,6 +119,7 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   bool shared_memory_ = false;
   uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
+  std::unique_ptr<PeerLog> peer_log_;  // a service's, when no listener was given; outlives the participant
   std::optional<mf::launch::ClientSlot> client_slot_;  // a client's, released clean once the participant is gone
   mutable std::mutex stream_mutex_;
   eprosima::fastrtps::rtps::LocatorList_t stream_locators_;  // empty until opened

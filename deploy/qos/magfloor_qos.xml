@@ -22,10 +22,12 @@
         <transport_id>magfloor_udp_loopback</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+        <non_blocking_send>true</non_blocking_send>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>magfloor_udp</transport_id>
         <type>UDPv4</type>
+        <non_blocking_send>true</non_blocking_send>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -225,6 +225,21 @@ TEST_F(MultiHost, ACutSectionLinkFailsItSafeAndShutsTheMoverOffNamingIt) {
   bed_->cut("rack1");
   // The section's amplifier, alone on its host, misses its targets and goes to 0 A by itself.
   EXPECT_TRUE(process("amplifier/1").wait_for_output("section 1 fail-safe", 5s)) << process("amplifier/1").output();
+  // Cut off for longer than a participant's lease (4 s), each side lets the other go on time: sending to peers
+  // that no longer answer ARP never blocks a thread (the UDP transport's non-blocking send). A blocking send had
+  // the section's feedback thread and its event thread wait in sendto, the socket full of datagrams queued for
+  // ARP; its lease timers came late, it kept peers that had let it go, and after the cable came back those never
+  // matched its endpoints again: every enable was refused, "1 of 2 amplifiers answered".
+  ASSERT_TRUE(process("amplifier/1").wait_for_output("lost participant controller/0", 8s))
+      << process("amplifier/1").output();
+  ASSERT_TRUE(process("controller/0").wait_for_output("lost participant amplifier/1", 8s))
+      << process("controller/0").output();
+  // Each lets the other go at the lease's end after the last datagram across, the same moment (6 ms apart
+  // measured; 2.1 s with the blocking send).
+  const double let_go_apart_s = logged_at(process("amplifier/1").output(), "lost participant controller/0") -
+                                logged_at(process("controller/0").output(), "lost participant amplifier/1");
+  std::printf("the two sides let each other go %.0f ms apart\n", let_go_apart_s * 1e3);
+  EXPECT_LT(std::abs(let_go_apart_s), 1.0);
   // The controller, which no longer hears from section 1, shuts the mover off and says which section.
   const auto until = std::chrono::steady_clock::now() + 10s;
   bool shut_off = false;
@@ -239,19 +254,18 @@ TEST_F(MultiHost, ACutSectionLinkFailsItSafeAndShutsTheMoverOffNamingIt) {
 
   // Plugged back in and reset, it levitates again.
   bed_->restore("rack1");
-  last = status();  // the mover rests where it fell
-  // The link was down for longer than a participant's lease: the hosts find each other again at the next
-  // discovery announcement, a few seconds on. Until then the controller's enable is refused ("1 of 2 amplifiers
-  // answered"), and the operator tries again.
+  // The hosts find each other again at the next discovery announcement, a second on. Until then the controller's
+  // enable is refused ("1 of 2 amplifiers answered"), and the operator tries again.
   const auto give_up = std::chrono::steady_clock::now() + 30s;
   CtlResult enable{-1, ""};
   do {
     std::this_thread::sleep_for(1s);
     const auto reset = ctl({"reset"});
     ASSERT_EQ(reset.exit_code, 0) << reset.output;
+    last = status();  // where the mover came to rest, just before it lifts
     enable = ctl({"enable"});
   } while (enable.exit_code != 0 && std::chrono::steady_clock::now() < give_up);
-  ASSERT_EQ(enable.exit_code, 0) << enable.output;
+  ASSERT_EQ(enable.exit_code, 0) << enable.output << "\n" << logs();
   // It lifts where it came to rest (the planner's reference follows a mover that does not levitate): no jump.
   double rest_x_mm = 0, rest_y_mm = 0;
   if (const json movers = last.is_object() ? last.value("movers", json::array()) : json::array();

@@ -1,0 +1,24 @@
+#include "common/dds/peer_log.hpp"
+
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+namespace mf::dds {
+
+namespace rtps = eprosima::fastrtps::rtps;
+
+void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) {
+  std::ostringstream prefix;
+  prefix << info.info.m_guid.guidPrefix;
+  const std::string name = info.info.m_participantName.to_string();
+  std::lock_guard lock(mutex_);
+  if (info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
+    lost_.insert(prefix.str());
+    spdlog::warn("{}: lost participant {} ({}): nothing from it within its lease", self_, name, prefix.str());
+  } else if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT && lost_.erase(prefix.str())) {
+    spdlog::info("{}: participant {} ({}) is back", self_, name, prefix.str());
+  }
+}
+
+}  // namespace mf::dds
