@@ -69,16 +69,45 @@ LiftVerdict LiftCheck::at(const Vector6& pose) const {
   return v;
 }
 
+double LiftCheck::steps_apart(const Vector6& a, const Vector6& b) const {
+  const Vector6 d = b - a;
+  return std::max(d.head<3>().norm() / s_.step_m, d.tail<3>().cwiseAbs().maxCoeff() / s_.step_rad);
+}
+
 LiftVerdict LiftCheck::along(const Vector6& from, const Vector6& to) const {
   const Vector6 d = to - from;
-  const double linear = d.head<3>().norm(), angular = d.tail<3>().cwiseAbs().maxCoeff();
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(linear / s_.step_m, angular / s_.step_rad))));
+  const int steps = std::max(1, static_cast<int>(std::ceil(steps_apart(from, to))));
   LiftVerdict v;
   for (int k = 0; k <= steps; ++k) {
     v = at(from + d * (static_cast<double>(k) / steps));
     if (!v.ok) return v;
   }
   return v;
+}
+
+LiftVerdict LiftCheck::through(const std::vector<Vector6>& poses) const {
+  LiftVerdict v;
+  if (poses.empty()) return v;
+  v = at(poses.front());
+  Vector6 checked = poses.front();
+  for (size_t i = 1; i < poses.size() && v.ok; ++i) {
+    if (steps_apart(poses[i - 1], poses[i]) > 1) {
+      v = along(poses[i - 1], poses[i]);
+    } else if (steps_apart(checked, poses[i]) >= 1 || i + 1 == poses.size()) {
+      v = at(poses[i]);
+    } else {
+      continue;
+    }
+    checked = poses[i];
+  }
+  return v;
+}
+
+std::string LiftCheck::path_refusal(const std::vector<Vector6>& poses, const std::string& what) const {
+  const LiftVerdict v = through(poses);
+  if (v.ok) return "";
+  return fmt::format("the coils cannot hold the mover on {}: at x {:.1f} mm, y {:.1f} mm, yaw {:.1f} deg {}", what,
+                     v.pose[kX] * 1e3, v.pose[kY] * 1e3, v.pose[kGamma] * 180 / M_PI, v.why);
 }
 
 std::optional<Eigen::Vector2d> LiftCheck::nearest_site(const Vector6& from, const Vector6& to, double radius_m) const {

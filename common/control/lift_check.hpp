@@ -45,10 +45,17 @@ class LiftCheck {
   // `allocation`: the controller's (its current limit and saturation rule); the model and the map outlive this.
   void configure(const ControllerSettings& controller, const LiftCheckSettings& s, const mf::magnetics::HarmonicModel* model,
                  const mf::stator::CoilMap* map);
+  double step_m() const { return s_.step_m; }  // the sampling of a path, along x and y
   // `pose`: x, y, the gap above the coils (the reference's z), roll, pitch, yaw.
   LiftVerdict at(const Vector6& pose) const;
   // Every pose on the straight path from `from` to `to` (the planner's ramps move all axes together).
   LiftVerdict along(const Vector6& from, const Vector6& to) const;
+  // Every pose of a path given by its poses in order (a shape's waypoints, a trajectory file's steps), one a
+  // sampling step apart: where consecutive poses lie farther apart the straight way between them is sampled, and
+  // poses closer than a step to the last one checked are passed over.
+  LiftVerdict through(const std::vector<Vector6>& poses) const;
+  // Empty when the path holds all along; else where it fails and why, `what` naming the motion ("this circle").
+  std::string path_refusal(const std::vector<Vector6>& poses, const std::string& what) const;
   // The nearest (x, y) within `radius_m` of `to`'s where the same motion (from's yaw to to's, at that site) holds,
   // searched on a 5 mm grid; none if there is no such site.
   std::optional<Eigen::Vector2d> nearest_site(const Vector6& from, const Vector6& to, double radius_m) const;
@@ -59,6 +66,7 @@ class LiftCheck {
  private:
   ControllerSettings c_;
   LiftCheckSettings s_;
+  double steps_apart(const Vector6& a, const Vector6& b) const;  // in sampling steps, linear or angular
   const mf::magnetics::HarmonicModel* model_ = nullptr;
   const mf::stator::CoilMap* map_ = nullptr;
   CoilSelector selector_;

@@ -139,7 +139,7 @@ class Reader : public DeadlineWatched {
 // mf/coil_feedback as the controller takes it, the sections' reports only: a section sends one at least every
 // 10 ms (common/drive/feedback_schedule.hpp, kReportPeriodNs), so their deadline is two of those, not the
 // stream's 5 ms (a resting section would count a miss every report). The controller's own silence check
-// (controller.section_report_timeout_s) is what shuts off.
+// (controller.section_report_timeout_s) is what shuts off. The sim takes every sample with the same deadline.
 inline constexpr TopicSpec kSectionReportsTopic{kCoilFeedbackTopic.name, kCoilFeedbackTopic.writer_profile,
                                                 kCoilFeedbackTopic.reader_profile, kCoilFeedbackTopic.stream, 0.020};
 

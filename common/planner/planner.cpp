@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "common/planner/shape_path.hpp"
+
 namespace mf::planner {
 namespace {
 
@@ -161,12 +163,8 @@ Verdict Planner::shape(const ShapeRequest& r, Trajectory* record_buffer) {
   if (!(r.speed_m_per_s > 0) || !(r.acceleration_m_per_s2 > 0) || r.loops < 1)
     return {false, "a shape needs a positive speed and acceleration and at least one loop"};
   // Where it starts: here, or the left point (a rectangle's first corner) of the path around the given centre.
-  double x0 = out_.position[kX], y0 = out_.position[kY];
-  if (r.centred) {
-    const bool box = r.kind == ShapeRequest::kRectangle;
-    x0 = r.centre_m.x() - (box ? r.width_m / 2 : r.radius_x_m);
-    y0 = r.centre_m.y() - (box ? r.height_m / 2 : 0.0);
-  }
+  const Eigen::Vector2d start = shape_start(r, out_.position.head<2>());
+  const double x0 = start.x(), y0 = start.y();
   const bool approach = std::hypot(x0 - out_.position[kX], y0 - out_.position[kY]) > 1e-9;
   ellipse_.reset();
   eight_.reset();

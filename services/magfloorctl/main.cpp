@@ -288,7 +288,13 @@ int cmd_events(const Options& o, uint32_t domain) {
   bool any = false;
   std::vector<mf::status::LoggedEvent> window;
   mf::status::FollowFilter follow(*min);
-  if (o.follow) stop_on_interrupt();
+  const auto started = std::chrono::steady_clock::now();
+  if (o.follow) {
+    stop_on_interrupt();
+    // A healthy floor may have nothing to report for a long time: say that it listens.
+    std::printf("following the events of DDS domain %u (Ctrl-C to stop)\n", domain);
+    std::fflush(stdout);
+  }
   while (!g_interrupted && (o.follow || std::chrono::steady_clock::now() < until)) {
     events.wait_for_data(100ms);
     mf::msg::Event e;
@@ -304,7 +310,8 @@ int cmd_events(const Options& o, uint32_t domain) {
     }
   }
   for (const auto& l : mf::status::arrange(std::move(window), *min)) print_event(o, l);
-  if (!any) std::fprintf(stderr, "magfloorctl: no events on DDS domain %u within %.1f s\n", domain, o.timeout_s);
+  const double listened_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!any) std::fprintf(stderr, "magfloorctl: no events on DDS domain %u within %.1f s\n", domain, listened_s);
   return 0;
 }
 

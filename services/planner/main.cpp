@@ -22,6 +22,7 @@
 #include "common/config/parameters.hpp"
 #include "common/control/from_config.hpp"
 #include "common/control/lift_check.hpp"
+#include "common/planner/shape_path.hpp"
 #include "common/magnetics/harmonic_model.hpp"
 #include "common/planner/arguments.hpp"
 #include "common/planner/from_config.hpp"
@@ -144,6 +145,7 @@ class PlannerService {
           req->record = true;
         }
         if (auto r = mp::parse_shape(shape_words, req->shape); !r.ok) return {false, r.error};
+        if (const auto why = unliftable(req->shape); !why.empty()) return refuse(why);
         if (req->record) {
           const size_t steps = mp::Planner::record_steps(req->shape, core_config_step());
           req->buffer.position.reserve(steps);
@@ -160,6 +162,7 @@ class PlannerService {
         } catch (const std::exception& e) {
           return {false, e.what()};
         }
+        if (const auto why = unliftable(req->buffer, words[0]); !why.empty()) return refuse(why);
         req->measured.resize(req->buffer.size());
         if (c.kind() == mf::msg::CMD_LEARN) {
           req->iterations = static_cast<int>(c.values()[0]);
@@ -225,9 +228,30 @@ class PlannerService {
     mp::Vector6 to = last_position_;
     for (int a = 0; a < 6; ++a)
       if (goal.mask[a]) to[a] = goal.target[a];
-    // Off the stator or not a number: the core refuses it, saying so.
-    if (!to.allFinite() || std::abs(to[0]) > travel_x_m_ || std::abs(to[1]) > travel_y_m_) return "";
+    if (!on_stator(to)) return "";  // the core refuses it, saying why
     return lift_.refusal(last_position_, to);
+  }
+
+  // The same for a shape, all around it from the reference now, and for a trajectory file, from the reference
+  // now to its first step and on through every step.
+  std::string unliftable(const mp::ShapeRequest& shape) {
+    position_.take(last_position_);
+    static const char* kNames[] = {"this circle", "this ellipse", "this figure eight", "this rectangle"};
+    return unliftable_path(mp::shape_waypoints(shape, last_position_, lift_.step_m()), kNames[shape.kind]);
+  }
+  std::string unliftable(const mp::Trajectory& trajectory, const std::string& file) {
+    position_.take(last_position_);
+    std::vector<mp::Vector6> poses{last_position_};
+    poses.insert(poses.end(), trajectory.position.begin(), trajectory.position.end());
+    return unliftable_path(poses, "the way of " + file);
+  }
+  std::string unliftable_path(const std::vector<mp::Vector6>& poses, const std::string& what) const {
+    for (const auto& p : poses)
+      if (!on_stator(p)) return "";  // the core refuses it, saying where
+    return lift_.path_refusal(poses, what);
+  }
+  bool on_stator(const mp::Vector6& p) const {
+    return p.allFinite() && std::abs(p[0]) <= travel_x_m_ && std::abs(p[1]) <= travel_y_m_;
   }
 
   // Why motion cannot start now ("" when it can): the mover must levitate (mf/controller/state).

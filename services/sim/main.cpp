@@ -41,7 +41,8 @@ class SimService {
         inst_(rt.installation()),
         models_(std::move(models)),
         plant_(mf::plant::make_plant(inst_, *models_, inst_.simulation().seed())),
-        feedback_(rt.participant(), mf::dds::kCoilFeedbackTopic, &rt.events()),
+        // Every sample, with the sections' report deadline: a resting section sends every 10 ms, not every 1.
+        feedback_(rt.participant(), mf::dds::kSectionReportsTopic, &rt.events()),
         truth_(rt.participant(), mf::dds::kSimTruthTopic, &rt.events()),
         loop_stats_(rt.loop_stats("plant", 0.001)) {
     const auto& sensors = inst_.sensors();

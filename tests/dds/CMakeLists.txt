@@ -20,3 +20,6 @@ magfloor_gtest(spy_test SOURCES spy_test.cpp
 add_dependencies(spy_test mf-spy-peer magfloor-spy magfloor-recorder)
 
 magfloor_gtest(fixed_layout_test SOURCES fixed_layout_test.cpp DEPS magfloor_introspection magfloor_test_support)
+
+magfloor_gtest(spy_churn_test SOURCES spy_churn_test.cpp DEPS magfloor_test_support nlohmann_json::nlohmann_json LABELS service TIMEOUT 400)
+add_dependencies(spy_churn_test mf-spy-peer magfloor-spy magfloor-spy-asan)

@@ -14,6 +14,7 @@
 #include <regex>
 #include <sstream>
 #include <cmath>
+#include <cstdlib>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -210,6 +211,16 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesRefusesADropAnd
   ASSERT_TRUE(status_->take_latest(s));
   EXPECT_EQ(s.max_abs_current_a(), 0.0f);
   EXPECT_EQ(s.state(), 1) << "drives enabled, not levitating";
+
+  // Resting sections report every 10 ms: the sim, which applies every section's currents, takes that as on time
+  // (it counted a deadline miss per resting report, hundreds a second, against the 1 kHz stream's 5 ms).
+  std::this_thread::sleep_for(2s);
+  const std::string log = up_->output();
+  long worst = 0;
+  for (size_t at = log.find("[sim] event [deadline-missed] no sample on mf/coil_feedback"); at != std::string::npos;
+       at = log.find("[sim] event [deadline-missed] no sample on mf/coil_feedback", at + 1))
+    worst = std::max(worst, std::strtol(log.c_str() + log.find('(', at) + 1, nullptr, 10));
+  EXPECT_LT(worst, 5) << "misses the sim counted on mf/coil_feedback";
 }
 
 // Issue 26: the recorder keeps >= 99.9 % of every 1 kHz topic it is asked for, counted twice: by its own summary,

@@ -64,7 +64,7 @@ class PlannerService : public ::testing::Test {
   bool next_reference(std::chrono::milliseconds timeout) {
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < until) {
-      if (references_->wait_for_data(20ms) && references_->take(last_)) return true;
+      if (references_->wait_for_data(20ms) && references_->take(last_, &last_info_)) return true;
     }
     return false;
   }
@@ -105,6 +105,7 @@ class PlannerService : public ::testing::Test {
   std::unique_ptr<mf::dds::Reader<mf::msg::ReferencePubSubType>> references_;
   std::unique_ptr<mf::dds::Writer<mf::msg::ControllerStatePubSubType>> controller_;
   mf::msg::Reference last_;
+  eprosima::fastdds::dds::SampleInfo last_info_;  // its writer's sequence number: what was published, lost or not
   std::thread pose_thread_;
   std::atomic<bool> stop_poses_{false};
 };
@@ -113,25 +114,28 @@ class PlannerService : public ::testing::Test {
 TEST_F(PlannerService, StepsAt1kHzFromTheRestingPlaceAtLevitationHeightAndPublishesEveryStepOnlyWhileMoving) {
   EXPECT_DOUBLE_EQ(last_.position_in_global().z_m(), 0.006);
   EXPECT_DOUBLE_EQ(last_.position_in_global().x_m(), 0.0);
-  uint64_t steps = 0;
-  int samples = 0;
+  // Counted by the writer's sequence numbers: what the planner published, whether or not this reader, a
+  // normal-priority thread on a busy host, took every sample.
+  uint64_t steps = 0, published = 0;
   auto count_for = [&](std::chrono::milliseconds span) {
-    samples = 0;
     const bool first_came = next_reference(1s);
-    const uint64_t first = last_.step();
+    const uint64_t first_step = last_.step(), first_sequence = last_info_.sample_identity.sequence_number().to64long();
     const auto until = std::chrono::steady_clock::now() + span;
-    while (std::chrono::steady_clock::now() < until)
-      if (next_reference(50ms)) ++samples;
-    steps = first_came ? last_.step() - first : 0;
+    while (std::chrono::steady_clock::now() < until) next_reference(50ms);
+    steps = first_came ? last_.step() - first_step : 0;
+    published = first_came ? last_info_.sample_identity.sequence_number().to64long() - first_sequence : 0;
   };
   count_for(1s);
   EXPECT_GT(steps, 900u);
   EXPECT_LT(steps, 1150u);
-  EXPECT_GT(samples, 40);  // holding: 50 a second
-  EXPECT_LT(samples, 60);
+  EXPECT_GT(published, 40u);  // holding: 50 a second
+  EXPECT_LT(published, 60u);
   ASSERT_EQ(ctl({"shape", "circle", "r=30mm", "v=100mm/s"}).exit_code, 0);
   count_for(500ms);
-  EXPECT_GT(samples, 0.9 * static_cast<double>(steps));  // moving: every step
+  EXPECT_GT(steps, 400u);
+  // Moving: every step (the first sample taken may still be the last one held, up to 20 steps before).
+  EXPECT_LE(published, steps);
+  EXPECT_GE(published + 20, steps);
 }
 
 TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
@@ -154,6 +158,40 @@ TEST_F(PlannerService, GoalsMoveItAndGoalsOffTheStatorAreRefused) {
   EXPECT_NE(turn.output.find("the same turn holds at x"), std::string::npos) << turn.output;
   ASSERT_TRUE(next_reference(1s));
   EXPECT_EQ(last_.position_in_global().x_m(), 0.02) << "a refused goal does not move the reference";
+}
+
+// Shapes and trajectory files are checked all along before they move, as goals are: a quarter turn at x = 10 mm
+// written as a file, and a 40 mm circle at 40 deg of yaw, which holds where it starts and not on its diagonals.
+TEST_F(PlannerService, ShapesAndTrajectoryFilesTheCoilsCannotHoldAreRefusedBeforeTheyMove) {
+  const std::string file = "/tmp/mf_planner_turn_" + std::to_string(test_domain_id()) + ".txt";
+  mf::planner::Trajectory turn;
+  for (int k = 0; k <= 1200; ++k) {
+    mf::planner::Vector6 p;
+    p << 0.010, 0, 0.006, 0, 0, 1.308996939 * k * 1e-3;  // 75 deg/s
+    turn.position.push_back(p);
+  }
+  turn.feedforward.assign(turn.size(), mf::planner::Vector6::Zero());
+  mf::planner::write_trajectory(file, turn);
+  const auto play = ctl({"play", file});
+  EXPECT_EQ(play.exit_code, 1) << play.output;
+  EXPECT_NE(play.output.find("the coils cannot hold the mover on the way of " + file + ": at x 10.0 mm"),
+            std::string::npos) << play.output;
+  std::filesystem::remove(file);
+
+  ASSERT_EQ(ctl({"goal", "x=-40mm"}).exit_code, 0);
+  ASSERT_TRUE(until([](const auto& r) { return r.position_in_global().x_m() == -0.04; }, 5s));
+  const auto yaw = ctl({"goal", "yaw=40deg"});
+  ASSERT_EQ(yaw.exit_code, 0) << yaw.output;
+  ASSERT_TRUE(until([](const auto& r) { return std::abs(r.position_in_global().gamma_rad() - 0.6981317) < 1e-6; }, 5s));
+  const auto circle = ctl({"shape", "circle", "r=40mm", "v=100mm/s"});
+  EXPECT_EQ(circle.exit_code, 1) << circle.output;
+  EXPECT_NE(circle.output.find("the coils cannot hold the mover on this circle: at x"), std::string::npos) << circle.output;
+  ASSERT_TRUE(next_reference(1s));
+  EXPECT_EQ(last_.position_in_global().x_m(), -0.04) << "a refused shape does not move the reference";
+  ASSERT_EQ(ctl({"goal", "yaw=0deg"}).exit_code, 0);
+  ASSERT_TRUE(until([](const auto& r) { return r.position_in_global().gamma_rad() == 0; }, 5s));
+  const auto aligned = ctl({"shape", "circle", "r=40mm", "v=100mm/s"});
+  EXPECT_EQ(aligned.exit_code, 0) << "the same circle at yaw 0 holds all around: " << aligned.output;
 }
 
 TEST_F(PlannerService, RefusesMotionWhileTheMoverDoesNotLevitateAndStopsARunWhenItShutsOff) {

@@ -81,7 +81,9 @@ const std::map<std::string, Expectation>& expectations() {
   static const std::map<std::string, Expectation> m{
       {"./magfloor ctl status", {RunAs::kOnce, 0, R"(^mover 0: x .* controller active .* planner idle)"}},
       {"./magfloor ctl services", {RunAs::kOnce, 0, R"(^controller/0 +active +controller)"}},
-      {"./magfloor ctl events --follow", {RunAs::kInterrupt, 0, R"(^\d\d:\d\d:\d\d\.\d{3} (info|warning|error) )"}},
+      // A healthy start may have logged no event yet: the line that says it listens.
+      {"./magfloor ctl events --follow",
+       {RunAs::kInterrupt, 0, R"(^(following the events of DDS domain \d+ |\d\d:\d\d:\d\d\.\d{3} (info|warning|error) ))"}},
       {"./magfloor ctl ping", {RunAs::kOnce, 0, R"(^controller/0 +controller/0 alive)"}},
       {"./magfloor ctl goal x=10mm yaw=15deg", {RunAs::kMotion, 0, R"(^planner/0: accepted, moving)"}},
       {"./magfloor ctl shape circle r=50mm v=200mm/s loops=2", {RunAs::kMotion, 0, R"(^planner/0: accepted, running)"}},

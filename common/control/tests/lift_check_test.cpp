@@ -77,5 +77,41 @@ TEST_F(LiftCheckTest, AStraightMoveWithoutTurningHolds) {
   EXPECT_TRUE(v.ok) << v.why << " at x " << v.pose[kX] * 1e3 << " mm";
 }
 
+// A shape keeps the yaw it starts with. At 40 deg the mover holds at (-40, 0) mm and at the circle's other three
+// quarter points, and not on the diagonals between: a circle of 40 mm about the origin from there is refused
+// where it first fails, and the same circle at yaw 0 holds all around.
+TEST_F(LiftCheckTest, ACircleIsCheckedAllAroundAtTheYawItKeeps) {
+  const auto circle = [&](double yaw_rad) {
+    std::vector<Vector6> poses;
+    for (int k = 0; k <= 360; ++k)  // 0.7 mm apart: passed over to one a 2 mm step
+      poses.push_back(pose(-0.04 * std::cos(k * kDeg), -0.04 * std::sin(k * kDeg), yaw_rad));
+    return poses;
+  };
+  ASSERT_TRUE(check_.at(pose(-0.04, 0, 40 * kDeg)).ok) << "where it starts, it holds";
+  const auto v = check_.through(circle(40 * kDeg));
+  ASSERT_FALSE(v.ok);
+  EXPECT_LT(v.pose[kY], 0) << "it runs clockwise from its left point: down first";
+  EXPECT_GT(v.pose[kX], -0.04);
+  const std::string why = check_.path_refusal(circle(40 * kDeg), "this circle");
+  EXPECT_NE(why.find("the coils cannot hold the mover on this circle: at x "), std::string::npos) << why;
+  EXPECT_NE(why.find("yaw 40.0 deg"), std::string::npos) << why;
+  EXPECT_EQ(check_.path_refusal(circle(0), "this circle"), "");
+}
+
+// A trajectory file's steps, 1 ms apart, turning a quarter at x = 10 mm at 75 deg/s: the same verdict as the
+// straight turn, the path's sparse steps (a jump between two rows) sampled in between.
+TEST_F(LiftCheckTest, ATrajectorysStepsAreCheckedDenseOrSparse) {
+  std::vector<Vector6> dense;
+  for (int k = 0; k <= 1200; ++k) dense.push_back(pose(0.010, 0, 75 * kDeg * k * 1e-3));
+  const auto v = check_.through(dense);
+  ASSERT_FALSE(v.ok);
+  const auto straight = check_.along(pose(0.010, 0, 0), pose(0.010, 0, 90 * kDeg));
+  EXPECT_NEAR(v.pose[kGamma], straight.pose[kGamma], 1.01 * kDeg);
+  const auto sparse = check_.through({pose(0.010, 0, 0), pose(0.010, 0, 90 * kDeg)});
+  EXPECT_FALSE(sparse.ok);
+  EXPECT_NEAR(sparse.pose[kGamma], straight.pose[kGamma], 1e-9);
+  EXPECT_TRUE(check_.through({pose(0, 0, 0), pose(0.05, -0.03, 0)}).ok);
+}
+
 }  // namespace
 }  // namespace mf::control
