@@ -93,9 +93,10 @@ std::string Controller::enable_control() {
     case ControllerState::kActive: return "";
     case ControllerState::kDrivesEnabled: break;
   }
-  for (size_t k = 0; k < reports_.size(); ++k)
+  for (size_t k = 0; k < reports_.size(); ++k) {
     if (reports_[k] == SectionReport::kFault)
       return fmt::format("section {} still faulted: ctl drives reset first", section_ids_[k]);
+  }
   if (!have_reference_) return "no reference from the planner yet";
   if (!have_frame_) return "no pose of the mover yet";
   start_levitation();
@@ -194,7 +195,11 @@ void Controller::set_estimator_enabled(bool on) {
 // the mover, or a self-test started): each is a current the mover no longer gets.
 Shutoff Controller::section_failure(size_t k, bool silent) const {
   if (silent) return Shutoff::kSectionSilent;
-  if (reports_[k] == SectionReport::kFailsafe || reports_[k] == SectionReport::kFault) return Shutoff::kSectionFault;
+  if (reports_[k] == SectionReport::kFault) return Shutoff::kSectionFault;
+  // Fail-safe, after it has followed the targets: it failed. Before, it is the state it rests in until the first
+  // targets with enable high resume it, and it has the report timeout to say so (as idle below).
+  if (reports_[k] == SectionReport::kFailsafe && (followed_[k] || engaged_cycles_[k] > s_.safety.section_silent_cycles))
+    return Shutoff::kSectionFault;
   if (!drives_enabled_[k]) return Shutoff::kSectionNotDriving;
   // Idle or in its self-test: after it has followed the targets, it stopped; before, its first report since them
   // may still be on its way (a loaded host took 11 ms at a lift), and it has the report timeout to send it.
@@ -242,13 +247,16 @@ void Controller::plan_sections(bool energise) {
       if (!engaged_[k]) followed_[k] = false;
       engaged_[k] = true;
       release_left_[k] = kReleaseCycles;
-    } else if (engaged_[k] || release_left_[k] > 0) {
-      engaged_[k] = false;  // left behind, or the controller stopped: 0 A and enable low
+    } else if (engaged_[k] || release_left_[k] > 0 || reports_[k] == SectionReport::kFailsafe) {
+      // Left behind, or the controller stopped: 0 A and enable low. A fail-safe section, which resumes only on
+      // enable after a disable (drive/section_controller), hears it for as long as it reports fail-safe: the few a
+      // reset sends can go unheard by a section whose link has just come back.
+      engaged_[k] = false;
       engaged_cycles_[k] = 0;
       followed_[k] = false;
       c.publish = true;
       c.enable = false;
-      --release_left_[k];
+      if (release_left_[k] > 0) --release_left_[k];
     } else {
       c.publish = c.enable = false;
     }

@@ -144,6 +144,14 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     else spdlog::debug("{}: every client slot of domain {} is taken; ports of this process's own", name_, options.domain_id);
   }
   if (shared_memory_) place_on_shared_memory(qos, port_block_);
+  samples_over_udp_ = options.samples_over_udp && shared_memory_ && has_udp_transport(qos);
+  if (samples_over_udp_) {
+    // Port 0: Fast DDS gives it the participant's user port and moves on past one in use (its locator mutation).
+    eprosima::fastrtps::rtps::Locator_t any;  // 0.0.0.0: the profile's interfaces
+    any.kind = LOCATOR_KIND_UDPv4;
+    qos.wire_protocol().default_unicast_locator_list.clear();
+    qos.wire_protocol().default_unicast_locator_list.push_back(any);
+  }
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
   // any writer's type, nested types included (DESIGN.md, Fast DDS notes). Every participant runs its client too:
   // Fast DDS 2.9 matches a server's request reader with every peer, and a peer without the client has no request
@@ -209,6 +217,16 @@ bool udp_port_free(uint32_t port) {
 constexpr uint32_t kUdpStreamPortOffset = 205;
 constexpr int kUdpStreamPortAttempts = 44;
 
+// The attempt-th port of that range as a locator on every interface of the profile (0.0.0.0: Fast DDS expands it),
+// with port 0 when the port is in use or out of range.
+eprosima::fastrtps::rtps::Locator_t udp_port_candidate(uint32_t domain_id, int attempt) {
+  const uint32_t port = 7400u + 250u * domain_id + kUdpStreamPortOffset + static_cast<uint32_t>(attempt);
+  eprosima::fastrtps::rtps::Locator_t any;
+  any.kind = LOCATOR_KIND_UDPv4;
+  any.port = port <= 65535 && udp_port_free(port) ? port : 0;
+  return any;
+}
+
 }  // namespace
 
 fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description, fdds::DataReaderQos qos,
@@ -224,19 +242,15 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description
   // nothing when a shared-memory port cannot be opened because another process has it): no new thread, try the next.
   fdds::DomainParticipantQos participant_qos;
   participant_->get_qos(participant_qos);
-  const bool udp = !shared_memory_ && has_udp_transport(participant_qos);
+  const bool udp = (!shared_memory_ || samples_over_udp_) && has_udp_transport(participant_qos);
   auto candidate = [&](int attempt) -> std::optional<eprosima::fastrtps::rtps::Locator_t> {
-    if (shared_memory_) {
+    if (shared_memory_ && !samples_over_udp_) {
       if (attempt >= kStreamPortAttempts) return std::nullopt;
       return shared_memory_locator(port_block_ + kStreamPort +
                                    static_cast<uint32_t>(attempt) * 4u * mf::launch::kPortBlockStride);
     }
     if (!udp || attempt >= kUdpStreamPortAttempts) return std::nullopt;
-    const uint32_t port = 7400u + 250u * domain_id_ + kUdpStreamPortOffset + static_cast<uint32_t>(attempt);
-    eprosima::fastrtps::rtps::Locator_t any;  // 0.0.0.0: Fast DDS expands it to the profile's interfaces
-    any.kind = LOCATOR_KIND_UDPv4;
-    any.port = port <= 65535 && udp_port_free(port) ? port : 0;
-    return any;
+    return udp_port_candidate(domain_id_, attempt);
   };
   for (int attempt = 0;; ++attempt) {
     const auto locator = candidate(attempt);

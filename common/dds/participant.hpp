@@ -42,6 +42,12 @@ struct ParticipantOptions {
   // A tool that joins the domain and leaves it again (spy, recorder, ctl): its shared-memory ports come from the
   // domain's client slots (common/launch/client_slots.hpp), so that the services' maps stop growing.
   bool client = false;
+  // A tool's samples come over UDP on loopback, its discovery over shared memory. A writer opens a reader's
+  // shared-memory port on its first send to it, in the writing thread, and Fast DDS 2.9 first waits, up to its
+  // 1 s healthy-check timeout, until that port's listener shows it is alive: a 1 kHz loop that sends to a tool
+  // just started on a busy host waits that long. A first UDP send is a non-blocking sendto. For the short-lived
+  // tools (spy, ctl); the recorder, which must keep every sample at every rate, stays on shared memory.
+  bool samples_over_udp = false;
 };
 
 // $MAGFLOOR_QOS_FILE, else deploy/qos/magfloor_qos.xml of the source tree the binary was built from.
@@ -118,6 +124,7 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   bool shared_memory_ = false;
+  bool samples_over_udp_ = false;  // ParticipantOptions::samples_over_udp, where the profile has UDP
   uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
   std::unique_ptr<PeerLog> peer_log_;  // a service's, when no listener was given; outlives the participant
   std::optional<mf::launch::ClientSlot> client_slot_;  // a client's, released clean once the participant is gone

@@ -1,5 +1,7 @@
 #include "common/service/fastdds_log.hpp"
 
+#include <chrono>
+#include <cstdint>
 #include <memory>
 
 #include <fastdds/dds/log/Log.hpp>
@@ -18,17 +20,35 @@ constexpr const char* kBenign[] = {"segment_size may be insufficient", "Automati
                                    "Error deleting DynamicData", "Data received when NO readers are listening",
                                    "Another type with the same name"};
 
+// Said once per datagram while a peer does not answer ARP (its datagrams fill the socket's send buffer; the UDP
+// transports send without blocking: deploy/qos/magfloor_qos.xml): counted, and said at most once a second.
+constexpr const char* kSendDropped = "UDP send would have blocked";
+
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
  public:
   void Consume(const eprosima::fastdds::dds::Log::Entry& entry) override {
     using eprosima::fastdds::dds::Log;
     for (const char* benign : kBenign)
       if (entry.message.find(benign) != std::string::npos) return;
+    if (entry.message.find(kSendDropped) != std::string::npos) return count_dropped_send();
     const auto level = entry.kind == Log::Kind::Error ? spdlog::level::err
                        : entry.kind == Log::Kind::Warning ? spdlog::level::warn
                                                           : spdlog::level::debug;
     spdlog::log(level, "fastdds [{}] {}", entry.context.category ? entry.context.category : "", entry.message);
   }
+
+ private:
+  void count_dropped_send() {  // on Fast DDS's one logging thread
+    ++dropped_;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - said_ < std::chrono::seconds(1)) return;
+    spdlog::warn("fastdds: {} UDP datagram(s) dropped since the last such line: the socket's send buffer was full "
+                 "(a peer that does not answer, its datagrams waiting for ARP?)", dropped_);
+    dropped_ = 0;
+    said_ = now;
+  }
+  uint64_t dropped_ = 0;
+  std::chrono::steady_clock::time_point said_{};
 };
 
 }  // namespace

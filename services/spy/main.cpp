@@ -285,6 +285,7 @@ int main(int argc, char** argv) {
     options.participant = o.participant;
     options.participant.name = "spy/" + std::to_string(getpid());
     options.participant.client = true;
+    options.participant.samples_over_udp = true;  // never holds a loop's first send to it (participant.hpp)
     Spy spy(options);
     spy.set_topic_filter(mf::diagnostics::TopicPattern(o.topics));
     spy.set_content_filter(mf::diagnostics::ContentFilter(o.where));

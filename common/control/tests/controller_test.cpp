@@ -163,6 +163,47 @@ TEST_F(ControllerTest, AResetTellsEverySectionEnableLowSoThatAFailSafeOneCanResu
   EXPECT_FALSE(o.sections[0].enable);
 }
 
+// The reset's few enable-low targets can go unheard by a section whose link just came back (its reader not yet
+// matched again): while it reports fail-safe it hears enable low every cycle. Lifted, it has the report timeout
+// to say that it resumed; fail-safe after that is a failure at once.
+TEST_F(ControllerTest, AFailSafeSectionHearsEnableLowAndHasTheReportTimeoutToResumeAtALift) {
+  levitate();
+  for (int i = 0; i < 40; ++i) step(false);  // cut off: silent, then shut off
+  ASSERT_EQ(c_.output().state, ControllerState::kShutOff);
+  EXPECT_EQ(c_.reset(), "");
+  for (int i = 0; i < 10; ++i) step(false);  // the reset's release goes unheard
+  section_report_ = SectionReport::kFailsafe;  // the link is back: it reports, still fail-safe
+  for (int i = 0; i < 20; ++i) {
+    const auto& o = step();
+    ASSERT_TRUE(o.sections[0].publish) << "cycle " << i;
+    EXPECT_FALSE(o.sections[0].enable);
+  }
+  ASSERT_EQ(c_.enable_control(), "");
+  for (int i = 0; i < settings_.safety.section_silent_cycles; ++i)
+    ASSERT_EQ(step().shutoff, Shutoff::kNone) << "cycle " << i << ": its report since the lift is on its way";
+  section_report_ = SectionReport::kActive;  // resumed
+  EXPECT_EQ(step().state, ControllerState::kActive);
+  section_report_ = SectionReport::kFailsafe;
+  const auto& o = step();
+  EXPECT_EQ(o.shutoff, Shutoff::kSectionFault) << "fail-safe after it followed: at once";
+  EXPECT_EQ(o.shutoff_section, 0);
+}
+
+// A section fail-safe at a lift that never resumes is a failure once the report timeout has passed.
+TEST_F(ControllerTest, AFailSafeSectionThatDoesNotResumeAtALiftShutsOffAfterTheReportTimeout) {
+  step();
+  ASSERT_EQ(c_.enable_drives(), "");
+  section_report_ = SectionReport::kFailsafe;
+  step();
+  ASSERT_EQ(c_.enable_control(), "");
+  Shutoff seen = Shutoff::kNone;
+  int cycles = 0;
+  while (seen == Shutoff::kNone && cycles < 100) seen = step().shutoff, ++cycles;
+  EXPECT_EQ(seen, Shutoff::kSectionFault);
+  EXPECT_GT(cycles, settings_.safety.section_silent_cycles);
+  EXPECT_LE(cycles, settings_.safety.section_silent_cycles + 2);
+}
+
 TEST_F(ControllerTest, AnEngagedSectionThatStopsReportingShutsOffNamingIt) {
   levitate();
   for (int i = 0; i < settings_.safety.section_silent_cycles; ++i)
