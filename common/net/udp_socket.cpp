@@ -1,5 +1,8 @@
 #include "common/net/udp_socket.hpp"
 
+#include <chrono>
+#include <thread>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -35,8 +38,13 @@ UdpSocket UdpSocket::bind(const std::string& address, uint16_t port) {
   const sockaddr_in a = address_of(address, port);
   const int big = 1 << 20;  // room for bursts at 1 kHz
   ::setsockopt(s.fd_, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
-  if (::bind(s.fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
-    throw std::runtime_error("cannot bind UDP " + address + ":" + std::to_string(port) + ": " + std::strerror(errno));
+  // A port still held is waited for up to 2 s: the same gateway restarted at once, its predecessor not yet gone.
+  for (int attempt = 0; ::bind(s.fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0; ++attempt) {
+    if (errno != EADDRINUSE || attempt == 20)
+      throw std::runtime_error("cannot bind UDP " + address + ":" + std::to_string(port) + ": " + std::strerror(errno) +
+                               (errno == EADDRINUSE ? " (for 2 s)" : ""));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   return s;
 }
 
