@@ -45,8 +45,8 @@ struct ParticipantOptions {
   // A tool's samples come over UDP on loopback, its discovery over shared memory. A writer opens a reader's
   // shared-memory port on its first send to it, in the writing thread, and Fast DDS 2.9 first waits, up to its
   // 1 s healthy-check timeout, until that port's listener shows it is alive: a 1 kHz loop that sends to a tool
-  // just started on a busy host waits that long. A first UDP send is a non-blocking sendto. For the short-lived
-  // tools (spy, ctl); the recorder, which must keep every sample at every rate, stays on shared memory.
+  // just started on a busy host waits that long. A first UDP send is a non-blocking sendto. The spy's; the
+  // recorder, which must keep every sample at every rate, stays on shared memory, and so does ctl for now.
   bool samples_over_udp = false;
 };
 
