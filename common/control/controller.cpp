@@ -93,10 +93,9 @@ std::string Controller::enable_control() {
     case ControllerState::kActive: return "";
     case ControllerState::kDrivesEnabled: break;
   }
-  for (size_t k = 0; k < reports_.size(); ++k) {
+  for (size_t k = 0; k < reports_.size(); ++k)
     if (reports_[k] == SectionReport::kFault)
       return fmt::format("section {} still faulted: ctl drives reset first", section_ids_[k]);
-  }
   if (!have_reference_) return "no reference from the planner yet";
   if (!have_frame_) return "no pose of the mover yet";
   start_levitation();

@@ -85,14 +85,13 @@ LiftVerdict LiftCheck::along(const Vector6& from, const Vector6& to) const {
   return v;
 }
 
-LiftVerdict LiftCheck::through(const std::vector<Vector6>& poses) const {
-  LiftVerdict v;
-  if (poses.empty()) return v;
-  v = at(poses.front());
-  Vector6 checked = poses.front();
-  for (size_t i = 1; i < poses.size() && v.ok; ++i) {
-    if (steps_apart(poses[i - 1], poses[i]) > 1) {
-      v = along(poses[i - 1], poses[i]);
+LiftVerdict LiftCheck::through(const Vector6& from, const std::vector<Vector6>& poses) const {
+  LiftVerdict v = at(from);
+  const Vector6* previous = &from;
+  Vector6 checked = from;
+  for (size_t i = 0; i < poses.size() && v.ok; previous = &poses[i], ++i) {
+    if (steps_apart(*previous, poses[i]) > 1) {
+      v = along(*previous, poses[i]);
     } else if (steps_apart(checked, poses[i]) >= 1 || i + 1 == poses.size()) {
       v = at(poses[i]);
     } else {
@@ -103,8 +102,9 @@ LiftVerdict LiftCheck::through(const std::vector<Vector6>& poses) const {
   return v;
 }
 
-std::string LiftCheck::path_refusal(const std::vector<Vector6>& poses, const std::string& what) const {
-  const LiftVerdict v = through(poses);
+std::string LiftCheck::path_refusal(const Vector6& from, const std::vector<Vector6>& poses,
+                                    const std::string& what) const {
+  const LiftVerdict v = through(from, poses);
   if (v.ok) return "";
   return fmt::format("the coils cannot hold the mover on {}: at x {:.1f} mm, y {:.1f} mm, yaw {:.1f} deg {}", what,
                      v.pose[kX] * 1e3, v.pose[kY] * 1e3, v.pose[kGamma] * 180 / M_PI, v.why);

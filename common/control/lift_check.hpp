@@ -50,12 +50,12 @@ class LiftCheck {
   LiftVerdict at(const Vector6& pose) const;
   // Every pose on the straight path from `from` to `to` (the planner's ramps move all axes together).
   LiftVerdict along(const Vector6& from, const Vector6& to) const;
-  // Every pose of a path given by its poses in order (a shape's waypoints, a trajectory file's steps), one a
-  // sampling step apart: where consecutive poses lie farther apart the straight way between them is sampled, and
-  // poses closer than a step to the last one checked are passed over.
-  LiftVerdict through(const std::vector<Vector6>& poses) const;
+  // Every pose of a path from `from` on through `poses` in order (a shape's waypoints, a trajectory file's steps),
+  // one a sampling step apart: where consecutive poses lie farther apart the straight way between them is sampled,
+  // and poses closer than a step to the last one checked are passed over.
+  LiftVerdict through(const Vector6& from, const std::vector<Vector6>& poses) const;
   // Empty when the path holds all along; else where it fails and why, `what` naming the motion ("this circle").
-  std::string path_refusal(const std::vector<Vector6>& poses, const std::string& what) const;
+  std::string path_refusal(const Vector6& from, const std::vector<Vector6>& poses, const std::string& what) const;
   // The nearest (x, y) within `radius_m` of `to`'s where the same motion (from's yaw to to's, at that site) holds,
   // searched on a 5 mm grid; none if there is no such site.
   std::optional<Eigen::Vector2d> nearest_site(const Vector6& from, const Vector6& to, double radius_m) const;

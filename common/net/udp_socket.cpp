@@ -40,9 +40,10 @@ UdpSocket UdpSocket::bind(const std::string& address, uint16_t port) {
   ::setsockopt(s.fd_, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
   // A port still held is waited for up to 2 s: the same gateway restarted at once, its predecessor not yet gone.
   for (int attempt = 0; ::bind(s.fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0; ++attempt) {
-    if (errno != EADDRINUSE || attempt == 20)
-      throw std::runtime_error("cannot bind UDP " + address + ":" + std::to_string(port) + ": " + std::strerror(errno) +
-                               (errno == EADDRINUSE ? " (for 2 s)" : ""));
+    const int error = errno;
+    if (error != EADDRINUSE || attempt == 20)
+      throw std::runtime_error("cannot bind UDP " + address + ":" + std::to_string(port) + ": " + std::strerror(error) +
+                               (error == EADDRINUSE ? " (for 2 s)" : ""));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   return s;

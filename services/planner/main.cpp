@@ -241,14 +241,13 @@ class PlannerService {
   }
   std::string unliftable(const mp::Trajectory& trajectory, const std::string& file) {
     position_.take(last_position_);
-    std::vector<mp::Vector6> poses{last_position_};
-    poses.insert(poses.end(), trajectory.position.begin(), trajectory.position.end());
-    return unliftable_path(poses, "the way of " + file);
+    return unliftable_path(trajectory.position, "the way of " + file);
   }
+  // From the reference now (last_position_) on through `poses`.
   std::string unliftable_path(const std::vector<mp::Vector6>& poses, const std::string& what) const {
     for (const auto& p : poses)
       if (!on_stator(p)) return "";  // the core refuses it, saying where
-    return lift_.path_refusal(poses, what);
+    return lift_.path_refusal(last_position_, poses, what);
   }
   bool on_stator(const mp::Vector6& p) const {
     return p.allFinite() && std::abs(p[0]) <= travel_x_m_ && std::abs(p[1]) <= travel_y_m_;

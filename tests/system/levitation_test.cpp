@@ -216,9 +216,9 @@ TEST_F(Levitation, UpLiftsOffByItselfHoldsWithinFiftyMicronsMovesRefusesADropAnd
   // (it counted a deadline miss per resting report, hundreds a second, against the 1 kHz stream's 5 ms).
   std::this_thread::sleep_for(2s);
   const std::string log = up_->output();
+  const std::string sim_miss = "[sim] event [deadline-missed] no sample on mf/coil_feedback";
   long worst = 0;
-  for (size_t at = log.find("[sim] event [deadline-missed] no sample on mf/coil_feedback"); at != std::string::npos;
-       at = log.find("[sim] event [deadline-missed] no sample on mf/coil_feedback", at + 1))
+  for (size_t at = log.find(sim_miss); at != std::string::npos; at = log.find(sim_miss, at + 1))
     worst = std::max(worst, std::strtol(log.c_str() + log.find('(', at) + 1, nullptr, 10));
   EXPECT_LT(worst, 5) << "misses the sim counted on mf/coil_feedback";
 }

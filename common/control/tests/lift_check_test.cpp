@@ -88,14 +88,15 @@ TEST_F(LiftCheckTest, ACircleIsCheckedAllAroundAtTheYawItKeeps) {
     return poses;
   };
   ASSERT_TRUE(check_.at(pose(-0.04, 0, 40 * kDeg)).ok) << "where it starts, it holds";
-  const auto v = check_.through(circle(40 * kDeg));
+  const auto tilted = circle(40 * kDeg), aligned = circle(0);
+  const auto v = check_.through(tilted.front(), tilted);
   ASSERT_FALSE(v.ok);
   EXPECT_LT(v.pose[kY], 0) << "it runs clockwise from its left point: down first";
   EXPECT_GT(v.pose[kX], -0.04);
-  const std::string why = check_.path_refusal(circle(40 * kDeg), "this circle");
+  const std::string why = check_.path_refusal(tilted.front(), tilted, "this circle");
   EXPECT_NE(why.find("the coils cannot hold the mover on this circle: at x "), std::string::npos) << why;
   EXPECT_NE(why.find("yaw 40.0 deg"), std::string::npos) << why;
-  EXPECT_EQ(check_.path_refusal(circle(0), "this circle"), "");
+  EXPECT_EQ(check_.path_refusal(aligned.front(), aligned, "this circle"), "");
 }
 
 // A trajectory file's steps, 1 ms apart, turning a quarter at x = 10 mm at 75 deg/s: the same verdict as the
@@ -103,14 +104,14 @@ TEST_F(LiftCheckTest, ACircleIsCheckedAllAroundAtTheYawItKeeps) {
 TEST_F(LiftCheckTest, ATrajectorysStepsAreCheckedDenseOrSparse) {
   std::vector<Vector6> dense;
   for (int k = 0; k <= 1200; ++k) dense.push_back(pose(0.010, 0, 75 * kDeg * k * 1e-3));
-  const auto v = check_.through(dense);
+  const auto v = check_.through(dense.front(), dense);
   ASSERT_FALSE(v.ok);
   const auto straight = check_.along(pose(0.010, 0, 0), pose(0.010, 0, 90 * kDeg));
   EXPECT_NEAR(v.pose[kGamma], straight.pose[kGamma], 1.01 * kDeg);
-  const auto sparse = check_.through({pose(0.010, 0, 0), pose(0.010, 0, 90 * kDeg)});
+  const auto sparse = check_.through(pose(0.010, 0, 0), {pose(0.010, 0, 90 * kDeg)});
   EXPECT_FALSE(sparse.ok);
   EXPECT_NEAR(sparse.pose[kGamma], straight.pose[kGamma], 1e-9);
-  EXPECT_TRUE(check_.through({pose(0, 0, 0), pose(0.05, -0.03, 0)}).ok);
+  EXPECT_TRUE(check_.through(pose(0, 0, 0), {pose(0.05, -0.03, 0)}).ok);
 }
 
 }  // namespace
