@@ -149,11 +149,23 @@ TEST(Spy, HealthFlagsAStoppedWriterWithinThreeDeadlines) {
   EXPECT_NE(table.find("mf/pose                   OK"), std::string::npos) << table;
   const double killed_s = static_cast<double>(dds::wall_ns()) * 1e-9;
   pose.signal(SIGKILL);
-  ASSERT_TRUE(spy.wait_for_output("TIMED OUT", 5s)) << spy.output();
+  // A busy host can stall the writer for a deadline before the kill (CI: "OK -> TIMED OUT" 3.3 s before it,
+  // "-> OK" 2 ms later); the flag that counts is the last one, which nothing follows back to OK.
   // "<wall time> mf/pose OK -> TIMED OUT: last sample 21 ms ago (timeout 20 ms)"
+  double flagged_s = 0.0;
+  const auto give_up = std::chrono::steady_clock::now() + 5s;
+  for (;;) {
+    const std::string out = spy.output();
+    const auto flag = out.rfind("OK -> TIMED OUT");
+    if (flag != std::string::npos && out.find("-> OK", flag) == std::string::npos) {
+      const auto at = out.rfind('\n', flag);
+      flagged_s = std::stod(out.substr(at == std::string::npos ? 0 : at + 1));
+      break;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "no lasting TIMED OUT after the kill:\n" << out;
+    std::this_thread::sleep_for(20ms);
+  }
   const std::string out = spy.output();
-  const auto at = out.rfind('\n', out.find("OK -> TIMED OUT"));
-  const double flagged_s = std::stod(out.substr(at == std::string::npos ? 0 : at + 1));
   const double deadline_s = 0.010;  // mf/pose's deadline_s in deploy/topics.textproto
   std::printf("flagged %.1f ms after the writer was killed (limit %.0f ms)\n", (flagged_s - killed_s) * 1e3,
               3e3 * deadline_s);
