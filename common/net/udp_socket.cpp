@@ -1,5 +1,7 @@
 #include "common/net/udp_socket.hpp"
 
+#include "common/net/port_reservation.hpp"
+
 #include <chrono>
 #include <thread>
 
@@ -31,6 +33,14 @@ int make_socket() {
   return fd;
 }
 
+// " by pid 1234 (magfloor-sim)", and why a port may be taken by a process that never asked for it.
+std::string held_by(uint16_t port) {
+  std::string text;
+  for (const std::string& h : udp_port_holders(port)) text += (text.empty() ? " by " : ", ") + h;
+  if (const std::string risk = port_risk_warning(port); !risk.empty()) text += "; " + risk;
+  return text;
+}
+
 }  // namespace
 
 UdpSocket UdpSocket::bind(const std::string& address, uint16_t port) {
@@ -43,7 +53,7 @@ UdpSocket UdpSocket::bind(const std::string& address, uint16_t port) {
     const int error = errno;
     if (error != EADDRINUSE || attempt == 20)
       throw std::runtime_error("cannot bind UDP " + address + ":" + std::to_string(port) + ": " + std::strerror(error) +
-                               (error == EADDRINUSE ? " (for 2 s)" : ""));
+                               (error == EADDRINUSE ? " (for 2 s)" + held_by(port) : ""));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   return s;

@@ -11,6 +11,7 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/listeners.hpp"
 #include "common/dds/writer.hpp"
+#include "common/net/port_reservation.hpp"
 #include "common/net/udp_socket.hpp"
 #include "common/realtime/thread_policy.hpp"
 #include "common/service/runtime.hpp"
@@ -26,6 +27,7 @@ int run(mf::service::Runtime& rt, const std::string& listen, int port_override) 
   for (const auto& m : rt.installation().movers()) movers[m.name()] = static_cast<uint16_t>(m.id());
   const uint16_t port = static_cast<uint16_t>(port_override >= 0 ? port_override : static_cast<int>(cam.port()));
   auto socket = mf::net::UdpSocket::bind(listen.empty() ? cam.listen_address() : listen, port);
+  if (const std::string risk = mf::net::port_risk_warning(port); !risk.empty()) spdlog::warn("camera-gw: {}", risk);
   mf::dds::Writer<mf::msg::CameraFramePubSubType> writer(rt.participant(), mf::dds::kCameraTopic, &rt.events());
   rt.set_state(mf::service::Lifecycle::kActive,
                fmt::format("Vicon object stream on {}:{}, {} movers", listen.empty() ? cam.listen_address() : listen,

@@ -11,6 +11,7 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/listeners.hpp"
 #include "common/dds/writer.hpp"
+#include "common/net/port_reservation.hpp"
 #include "common/net/udp_socket.hpp"
 #include "common/sensing/laser_calibration.hpp"
 #include "common/realtime/thread_policy.hpp"
@@ -31,6 +32,7 @@ int run(mf::service::Runtime& rt, int port_override) {
   const uint16_t mover = static_cast<uint16_t>(rt.installation().movers(0).id());
   const uint16_t port = static_cast<uint16_t>(port_override >= 0 ? port_override : static_cast<int>(laser.port()));
   auto socket = mf::net::UdpSocket::bind(laser.listen_address(), port);
+  if (const std::string risk = mf::net::port_risk_warning(port); !risk.empty()) spdlog::warn("laser-gw: {}", risk);
   mf::dds::Writer<mf::msg::LaserFramePubSubType> writer(rt.participant(), mf::dds::kLaserTopic, &rt.events());
   rt.set_state(mf::service::Lifecycle::kActive,
                fmt::format("laser rig {} on {}:{}", laser.rig_id(), laser.listen_address(), socket.local_port()));

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "tests/support/process.hpp"
@@ -47,6 +48,15 @@ void sweep_stale() {
   }
 }
 
+// The host's reserved ports (./magfloor setup reserves the sensor ports there): a namespace starts with none, and a
+// DDS participant's outgoing socket could be given 51001 before the camera gateway binds it.
+std::string host_reserved_ports() {
+  std::ifstream in("/proc/sys/net/ipv4/ip_local_reserved_ports");
+  std::string ports;
+  std::getline(in, ports);
+  return ports;
+}
+
 }  // namespace
 
 std::string run_checked(const std::vector<std::string>& argv) {
@@ -69,11 +79,14 @@ TestBed::TestBed(const std::vector<std::string>& hosts) {
     run_checked({kIp, "netns", "add", switch_ns_});
     run_checked({kIp, "-n", switch_ns_, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0"});
     run_checked({kIp, "-n", switch_ns_, "link", "set", "br0", "up"});
+    const std::string reserved = host_reserved_ports();
     int index = 1;
     for (const std::string& name : hosts) {
       Host h{prefix_ + name, "10.77.0." + std::to_string(index), "port" + std::to_string(index)};
       ++index;
       run_checked({kIp, "netns", "add", h.netns});
+      if (!reserved.empty())
+        run_checked({kIp, "netns", "exec", h.netns, "/usr/sbin/sysctl", "-q", "-w", "net.ipv4.ip_local_reserved_ports=" + reserved});
       run_checked({kIp, "-n", h.netns, "link", "set", "lo", "up"});
       run_checked({kIp, "link", "add", "eth0", "netns", h.netns, "type", "veth", "peer", "name", h.switch_port,
                    "netns", switch_ns_});
