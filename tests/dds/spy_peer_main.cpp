@@ -2,6 +2,8 @@
 //   mf-spy-peer pose DOMAIN RATE_HZ SECONDS    mf/pose at RATE_HZ, values a function of the frame number
 //   mf-spy-peer probe DOMAIN RATE_HZ SECONDS   mf/probe/status, a type the spy is not compiled with
 //   mf-spy-peer runs DOMAIN                    mf/pose at 1 kHz and two planner runs with log_run set
+//   mf-spy-peer lossy DOMAIN RATE_HZ SECONDS   mf/pose at RATE_HZ, and on mf/events every 200 ms the samples two
+//                                              services' readers of it lost (controller/0 17, planner/0 5)
 // Prints "ready" once matched or after 1 s, and "published N" at the end.
 #include <signal.h>
 #include <time.h>
@@ -18,6 +20,7 @@
 #include "probePubSubTypes.h"
 #include "probeTypeObject.h"
 #include "referencePubSubTypes.h"
+#include "systemPubSubTypes.h"
 #include "tests/dds/spy_values.hpp"
 
 namespace {
@@ -107,11 +110,47 @@ int publish_runs(mf::dds::Participant& p) {
   return 0;
 }
 
+// What a service's SAMPLE_LOST listener reports (common/dds/listeners.hpp): its running total for the topic.
+mf::msg::Event lost_event(const std::string& source, uint32_t count) {
+  mf::msg::Event e{};
+  e.stamp().measured_ns(mf::dds::wall_ns());
+  e.stamp().published_ns(e.stamp().measured_ns());
+  e.source(source);
+  e.severity(mf::msg::SEVERITY_WARNING);
+  e.kind(mf::msg::EVENT_SAMPLE_LOST);
+  e.mover_id(0);
+  e.section_id(-1);
+  e.topic(std::string(mf::dds::kPoseTopic.name));
+  e.count(count);
+  e.text("lost samples on mf/pose");
+  return e;
+}
+
+int publish_lossy(mf::dds::Participant& p, double rate_hz, double seconds) {
+  mf::dds::Writer<mf::msg::MoverPosePubSubType> pose(p, mf::dds::kPoseTopic);
+  mf::dds::Writer<mf::msg::EventPubSubType> events(p, mf::dds::kEventsTopic);
+  std::printf("ready\n");
+  std::fflush(stdout);
+  Ticker tick(rate_hz);
+  const auto n = static_cast<uint32_t>(rate_hz * seconds);
+  const auto every = std::max<uint32_t>(1, static_cast<uint32_t>(rate_hz * 0.2));
+  for (uint32_t i = 1; i <= n; ++i) {
+    pose.write(mf::testing::pose_sample(i, mf::dds::wall_ns()));
+    if (i % every == 1) {
+      events.write(lost_event("controller/0", 17));
+      events.write(lost_event("planner/0", 5));
+    }
+    tick.wait();
+  }
+  std::printf("published %u\n", n);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: mf-spy-peer pose|probe|runs DOMAIN [RATE_HZ SECONDS]\n");
+    std::fprintf(stderr, "usage: mf-spy-peer pose|probe|runs|lossy DOMAIN [RATE_HZ SECONDS]\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -121,5 +160,6 @@ int main(int argc, char** argv) {
   if (mode == "pose") return publish_pose(*p, rate, seconds);
   if (mode == "probe") return publish_probe(*p, rate, seconds);
   if (mode == "runs") return publish_runs(*p);
+  if (mode == "lossy") return publish_lossy(*p, rate, seconds);
   return 2;
 }

@@ -173,6 +173,26 @@ TEST(Spy, HealthFlagsAStoppedWriterWithinThreeDeadlines) {
   EXPECT_GT(flagged_s - killed_s, 0.0) << out;
 }
 
+// LOST is two numbers: what the spy's own reader missed, and what the installation's readers reported on mf/events
+// (summed over them). A starved spy is no fault of the stack's, a reader's loss is: neither is taken for the other.
+TEST(Spy, HealthCountsItsOwnLossesApartFromWhatTheReadersReported) {
+  clean_dds_shared_memory();
+  // 200 Hz: the spy's own reader (over UDP, a receive buffer of seconds at this rate) loses nothing even when late.
+  Process lossy = peer("lossy", 200, 30);
+  ASSERT_TRUE(lossy.wait_for_output("ready", 10s));
+  const json rows = json_of(run_spy({"health", "--json", "--topics", "mf/pose"}));
+  ASSERT_TRUE(rows.is_array()) << rows.dump();
+  const json* pose = nullptr;
+  for (const auto& r : rows)
+    if (r.value("topic", "") == "mf/pose") pose = &r;
+  ASSERT_NE(pose, nullptr) << rows.dump(2);
+  EXPECT_EQ((*pose)["lost_by_readers"].get<uint64_t>(), 17u + 5u) << pose->dump(2);
+  EXPECT_EQ((*pose)["lost_by_spy"].get<uint64_t>(), 0u) << pose->dump(2);
+  EXPECT_GT((*pose)["rate_hz"].get<double>(), 150.0) << pose->dump(2);
+  const std::string table = run_spy({"health", "--topics", "mf/pose"});
+  EXPECT_NE(table.find(" 0/22 "), std::string::npos) << table;
+}
+
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file, std::vector<std::string>& header) {
   std::ifstream in(file);
   std::vector<std::vector<std::string>> rows;

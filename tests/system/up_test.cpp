@@ -150,13 +150,17 @@ TEST_F(UpTest, TwentyKilledClientsInARowNeverDeafenTheNext) {
   for (int attempt = 0; attempt < 10 && first.exit_code != 0; ++attempt) first = ctl({"status"});
   ASSERT_EQ(first.exit_code, 0) << first.output;
   for (int i = 0; i < 20; ++i) {
+    const size_t log_from = up.output().size();
     Process follow({bin_path("magfloorctl"), "--domain", domain(), "events", "--follow"});
     std::this_thread::sleep_for(800ms);  // joined and matched: the services have sent to its ports
     follow.signal(SIGKILL);
     follow.wait(5s);
     const auto status = ctl({"status", "--timeout", "3"});
-    ASSERT_EQ(status.exit_code, 0) << "after kill " << i + 1 << ": " << status.output;
-    ASSERT_NE(status.output.find("services (7)"), std::string::npos) << "after kill " << i + 1 << ": " << status.output;
+    // The stack's log since this client joined tells a deaf client from a disturbed stack.
+    const std::string log = up.output().substr(log_from);
+    ASSERT_EQ(status.exit_code, 0) << "after kill " << i + 1 << ": " << status.output << "\nthe stack:\n" << log;
+    ASSERT_NE(status.output.find("services (7)"), std::string::npos)
+        << "after kill " << i + 1 << ": " << status.output << "\nthe stack:\n" << log;
   }
   up.signal(SIGINT);
   const int status = up.wait(30s);
