@@ -110,24 +110,45 @@ std::string LiftCheck::path_refusal(const Vector6& from, const std::vector<Vecto
                      v.pose[kX] * 1e3, v.pose[kY] * 1e3, v.pose[kGamma] * 180 / M_PI, v.why);
 }
 
-std::optional<Eigen::Vector2d> LiftCheck::nearest_site(const Vector6& from, const Vector6& to, double radius_m) const {
+namespace {
+
+// The points of a 5 mm grid within `radius_m` of the origin, nearest first (the origin first of all).
+std::vector<Eigen::Vector2d> grid_offsets(double radius_m) {
   constexpr double kGrid = 0.005;
   const int n = static_cast<int>(radius_m / kGrid);
-  std::optional<Eigen::Vector2d> best;
-  double best_d = 1e9;
+  std::vector<Eigen::Vector2d> out;
   for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j) {
-      const double dist = std::hypot(i * kGrid, j * kGrid);
-      if (dist > radius_m || dist >= best_d) continue;
-      Vector6 a = from, b = to;
-      a[kX] = b[kX] = to[kX] + i * kGrid;
-      a[kY] = b[kY] = to[kY] + j * kGrid;
-      if (along(a, b).ok) {
-        best = Eigen::Vector2d(b[kX], b[kY]);
-        best_d = dist;
-      }
-    }
-  return best;
+    for (int j = -n; j <= n; ++j)
+      if (std::hypot(i * kGrid, j * kGrid) <= radius_m) out.emplace_back(i * kGrid, j * kGrid);
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.norm() < b.norm(); });
+  return out;
+}
+
+Vector6 shifted(Vector6 p, const Eigen::Vector2d& d) {
+  p[kX] += d[0];
+  p[kY] += d[1];
+  return p;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> LiftCheck::nearest_site(const Vector6& from, const Vector6& to, double radius_m) const {
+  for (const Eigen::Vector2d& d : grid_offsets(radius_m)) {
+    Vector6 a = from;
+    a[kX] = to[kX];
+    a[kY] = to[kY];
+    if (along(shifted(a, d), shifted(to, d)).ok) return Eigen::Vector2d(to[kX] + d[0], to[kY] + d[1]);
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector2d> LiftCheck::nearest_shift(double radius_m, const PathFor& path_for) const {
+  for (const Eigen::Vector2d& d : grid_offsets(radius_m)) {
+    const std::vector<Vector6> path = path_for(d);
+    // A shift that fails mostly fails within its first poses: the search takes milliseconds.
+    if (!path.empty() && through(path.front(), path).ok) return d;
+  }
+  return std::nullopt;
 }
 
 std::string LiftCheck::refusal(const Vector6& from, const Vector6& to) const {

@@ -7,6 +7,7 @@
 // wrench cannot be reached within the coils' limit (§4.3.1: 9 A), or when the coils' resistive power over the bus
 // voltage asks more current of a supply than its limit allows (§3.4.2), with a margin. DDS-free; not for the 1 kHz
 // path (a path of 90 deg is ~100 allocations).
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -62,6 +63,11 @@ class LiftCheck {
   // Empty when the motion holds all along; else the refusal an operator reads: where it fails and why, and the
   // nearest site within 40 mm where the same motion would hold (§6.4: a full turn works between two coils).
   std::string refusal(const Vector6& from, const Vector6& to) const;
+  // The shortest (dx, dy) within `radius_m`, on the same grid, for which the path `path_for(dx, dy)` (from its
+  // first pose on) holds all along; none if there is no such shift. The caller says what a shift moves: a shape
+  // centred elsewhere is approached from where the mover is, one that starts at the mover moves with its start.
+  using PathFor = std::function<std::vector<Vector6>(const Eigen::Vector2d& shift_m)>;
+  std::optional<Eigen::Vector2d> nearest_shift(double radius_m, const PathFor& path_for) const;
 
  private:
   ControllerSettings c_;

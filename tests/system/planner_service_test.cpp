@@ -6,7 +6,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <deque>
+#include <regex>
 #include <thread>
 
 #include "common/dds/clock.hpp"
@@ -188,6 +190,17 @@ TEST_F(PlannerService, ShapesAndTrajectoryFilesTheCoilsCannotHoldAreRefusedBefor
   EXPECT_NE(circle.output.find("the coils cannot hold the mover on this circle: at x"), std::string::npos) << circle.output;
   ASSERT_TRUE(next_reference(1s));
   EXPECT_EQ(last_.position_in_global().x_m(), -0.04) << "a refused shape does not move the reference";
+  // A small circle below, toward the diagonal, is refused with the nearest centre where it holds (the approach from
+  // here included), and that one is accepted.
+  const auto diagonal = ctl({"shape", "circle", "r=5mm", "cx=-40mm", "cy=-12mm", "v=50mm/s"});
+  EXPECT_EQ(diagonal.exit_code, 1) << diagonal.output;
+  std::printf("%s", diagonal.output.c_str());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(diagonal.output, m, std::regex("the same circle holds centred at x (-?[0-9.]+) mm, y (-?[0-9.]+) mm")))
+      << diagonal.output;
+  const auto moved = ctl({"shape", "circle", "r=5mm", "cx=" + m[1].str() + "mm", "cy=" + m[2].str() + "mm", "v=50mm/s"});
+  EXPECT_EQ(moved.exit_code, 0) << "the suggested centre: " << moved.output;
+  ASSERT_EQ(ctl({"stop"}).exit_code, 0);
   ASSERT_EQ(ctl({"goal", "yaw=0deg"}).exit_code, 0);
   ASSERT_TRUE(until([](const auto& r) { return r.position_in_global().gamma_rad() == 0; }, 5s));
   const auto aligned = ctl({"shape", "circle", "r=40mm", "v=100mm/s"});

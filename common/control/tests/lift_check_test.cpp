@@ -99,6 +99,35 @@ TEST_F(LiftCheckTest, ACircleIsCheckedAllAroundAtTheYawItKeeps) {
   EXPECT_EQ(check_.path_refusal(aligned.front(), aligned, "this circle"), "");
 }
 
+// The same for a shape as for a goal's turn: at 40 deg of yaw a small circle on the diagonal (-28, -28) mm cannot
+// be held; the nearest shift that holds it all along is found within 40 mm, and the circle moved by it holds.
+TEST_F(LiftCheckTest, AShapeThatCannotBeHeldGetsTheNearestShiftWhereItHolds) {
+  std::vector<Vector6> circle;
+  for (int k = 0; k <= 360; k += 5)
+    circle.push_back(pose(-0.028 - 0.005 * std::cos(k * kDeg), -0.028 - 0.005 * std::sin(k * kDeg), 40 * kDeg));
+  ASSERT_FALSE(check_.through(circle.front(), circle).ok) << "on the diagonal at 40 deg it should not hold";
+  const auto d = check_.nearest_shift(0.04, [&](const Eigen::Vector2d& shift) {
+    std::vector<Vector6> moved = circle;
+    for (auto& p : moved) p.head<2>() += shift;
+    return moved;
+  });
+  ASSERT_TRUE(d.has_value());
+  std::printf("shift: %.1f mm, %.1f mm\n", (*d)[0] * 1e3, (*d)[1] * 1e3);
+  EXPECT_GT(d->norm(), 0.004);
+  EXPECT_LE(d->norm(), 0.04 + 1e-9);
+  std::vector<Vector6> moved = circle;
+  for (auto& p : moved) p.head<2>() += *d;
+  EXPECT_TRUE(check_.through(moved.front(), moved).ok);
+  // None nearer: every grid shift shorter than it fails somewhere.
+  for (double dx = -0.04; dx <= 0.04; dx += 0.005)
+    for (double dy = -0.04; dy <= 0.04; dy += 0.005) {
+      if (std::hypot(dx, dy) >= d->norm() - 1e-9) continue;
+      std::vector<Vector6> nearer = circle;
+      for (auto& p : nearer) p.head<2>() += Eigen::Vector2d(dx, dy);
+      EXPECT_FALSE(check_.through(nearer.front(), nearer).ok) << dx << " " << dy;
+    }
+}
+
 // A trajectory file's steps, 1 ms apart, turning a quarter at x = 10 mm at 75 deg/s: the same verdict as the
 // straight turn, the path's sparse steps (a jump between two rows) sampled in between.
 TEST_F(LiftCheckTest, ATrajectorysStepsAreCheckedDenseOrSparse) {
