@@ -55,13 +55,15 @@ class Recorder {
   std::map<std::string, uint64_t> dropped_by_topic() const;  // takes no lock of the recorder's
 
   RecorderOptions options_;
-  DomainObserver observer_;
   mutable std::mutex mutex_;
   std::unique_ptr<diagnostics::CsvLog> log_;  // null between runs in on_run mode
   std::map<std::string, TopicRecord> totals_;
   std::set<std::string> recorded_;  // topics with the recording consumer
   std::atomic<int> runs_started_{0};
   uint64_t current_run_ = 0;
+  // Last, so that it goes first: its taps' threads call on_sample and on_planner_state, which use everything above
+  // (the spy crashed at exit on the same order).
+  DomainObserver observer_;
 };
 
 }  // namespace mf::introspection

@@ -76,7 +76,6 @@ class Spy {
   // The expectations of the installation the supervisor announced (mf/system/installation), if its file is here.
   const diagnostics::InstallationTopics* installation_topics() const;
 
-  DomainObserver observer_;
   diagnostics::TopicPattern topic_filter_;
   diagnostics::ContentFilter content_filter_;
   struct EventCounts {
@@ -87,6 +86,9 @@ class Spy {
   std::string installation_name_;  // under events_mutex_
   mutable std::string topics_for_;
   mutable std::optional<diagnostics::InstallationTopics> installation_topics_;
+  // Last, so that it goes first: its taps' threads run the consumers above (mf/events into events_by_topic_), and
+  // must stop before what they write to is gone (a spy that exited while events came in crashed in one).
+  DomainObserver observer_;
 };
 
 }  // namespace mf::introspection

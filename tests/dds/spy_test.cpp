@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <filesystem>
@@ -36,7 +37,10 @@ std::vector<std::string> spy_args(std::vector<std::string> words) {
 // Runs the spy to completion; its output.
 std::string run_spy(std::vector<std::string> words, std::chrono::seconds timeout = 30s) {
   Process spy(spy_args(std::move(words)));
-  EXPECT_GE(spy.wait(timeout), 0) << "the spy did not finish";
+  const int status = spy.wait(timeout);
+  EXPECT_GE(status, 0) << "the spy did not finish";
+  // A crash at exit loses what the spy printed (still in its buffer): say that it crashed.
+  EXPECT_FALSE(status >= 0 && WIFSIGNALED(status)) << "the spy died of signal " << WTERMSIG(status);
   return spy.output();
 }
 
@@ -180,8 +184,15 @@ TEST(Spy, HealthCountsItsOwnLossesApartFromWhatTheReadersReported) {
   // 200 Hz: the spy's own reader (over UDP, a receive buffer of seconds at this rate) loses nothing even when late.
   Process lossy = peer("lossy", 200, 30);
   ASSERT_TRUE(lossy.wait_for_output("ready", 10s));
-  const json rows = json_of(run_spy({"health", "--json", "--topics", "mf/pose"}));
-  ASSERT_TRUE(rows.is_array()) << rows.dump();
+  // The table's JSON array, whatever a busy host's Fast DDS may have logged before it ("[RTPS_... Warning]").
+  Process spy(spy_args({"health", "--json", "--topics", "mf/pose"}));
+  const int status = spy.wait(30s);
+  const std::string out = spy.output();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << ": " << out;
+  const auto start = out.find("[\n");
+  ASSERT_NE(start, std::string::npos) << out;
+  const json rows = json::parse(out.substr(start), nullptr, false);
+  ASSERT_TRUE(rows.is_array()) << out;
   const json* pose = nullptr;
   for (const auto& r : rows)
     if (r.value("topic", "") == "mf/pose") pose = &r;
