@@ -188,9 +188,13 @@ bool collect(StatusReaders& r, mf::status::SystemStatus& s, std::chrono::millise
   }
   if (!s.installation) return false;
   const auto expected = expected_services(s);
+  // A planner's state is transient local and comes when its reader matches, which may be after the others'.
+  const bool planners = std::any_of(expected.begin(), expected.end(), [](const auto& n) { return n.rfind("planner/", 0) == 0; });
   const auto complete = [&] {
     bool movers = static_cast<int>(s.movers.size()) >= s.installation->movers &&
-                  std::all_of(s.movers.begin(), s.movers.end(), [](const auto& m) { return m.second.has_controller; });
+                  std::all_of(s.movers.begin(), s.movers.end(), [&](const auto& m) {
+                    return m.second.has_controller && (!planners || m.second.has_planner);
+                  });
     return movers && static_cast<int>(s.sections.size()) >= s.installation->sections && missing_services(s, expected).empty();
   };
   while (!complete() && std::chrono::steady_clock::now() < until) {
