@@ -51,4 +51,13 @@ std::vector<Vector6> shape_waypoints(const ShapeRequest& r, const Vector6& from,
   return poses;
 }
 
+std::vector<Vector6> shifted_shape_waypoints(const ShapeRequest& r, const Vector6& from, const Eigen::Vector2d& shift_m,
+                                             double spacing_m) {
+  ShapeRequest moved = r;
+  moved.centre_m += shift_m;
+  Vector6 start = from;
+  if (!r.centred) start.head<2>() += shift_m;
+  return shape_waypoints(moved, start, spacing_m);
+}
+
 }  // namespace mf::planner

@@ -19,4 +19,9 @@ Eigen::Vector2d shape_start(const ShapeRequest& r, const Eigen::Vector2d& here_m
 // (radii or sides of zero, no speed).
 std::vector<Vector6> shape_waypoints(const ShapeRequest& r, const Vector6& from, double spacing_m);
 
+// The same for `r` moved by `shift_m` in x and y, as a refusal's suggestion means it: a centred shape is moved and
+// still approached from `from`; one that starts where the mover is starts from `from` moved likewise.
+std::vector<Vector6> shifted_shape_waypoints(const ShapeRequest& r, const Vector6& from, const Eigen::Vector2d& shift_m,
+                                             double spacing_m);
+
 }  // namespace mf::planner

@@ -242,13 +242,8 @@ class PlannerService {
     const auto poses = mp::shape_waypoints(shape, last_position_, lift_.step_m());
     std::string why = unliftable_path(poses, std::string("this ") + kNames[shape.kind]);
     if (why.empty()) return why;
-    // A centred shape moves and is approached from here; one that starts where the mover is moves with its start.
     const auto path_for = [&](const Eigen::Vector2d& d) {
-      mp::ShapeRequest moved = shape;
-      moved.centre_m += d;
-      const mp::Vector6 from = shape.centred ? last_position_ : shifted(last_position_, d);
-      auto path = mp::shape_waypoints(moved, from, lift_.step_m());
-      path.insert(path.begin(), from);
+      auto path = mp::shifted_shape_waypoints(shape, last_position_, d, lift_.step_m());
       for (const auto& p : path)
         if (!on_stator(p)) return std::vector<mp::Vector6>{};
       return path;
@@ -260,11 +255,6 @@ class PlannerService {
                                (shape.centre_m[0] + (*d)[0]) * 1e3, (shape.centre_m[1] + (*d)[1]) * 1e3);
     return why + fmt::format("; the same {} holds started from x {:.1f} mm, y {:.1f} mm (a goal there first)",
                              kNames[shape.kind], (last_position_[0] + (*d)[0]) * 1e3, (last_position_[1] + (*d)[1]) * 1e3);
-  }
-  static mp::Vector6 shifted(mp::Vector6 p, const Eigen::Vector2d& d) {
-    p[0] += d[0];
-    p[1] += d[1];
-    return p;
   }
   std::string unliftable(const mp::Trajectory& trajectory, const std::string& file) {
     position_.take(last_position_);

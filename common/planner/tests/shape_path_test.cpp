@@ -55,6 +55,29 @@ TEST(ShapeWaypoints, ACentredCircleIsApproachedAndGoneAroundWhereThePlannerRunsI
   EXPECT_LT(worst_miss(r, w, start), 1e-4) << "chords 2 mm long on a 50 mm radius miss the arc by 10 um";
 }
 
+// A refusal's suggestion moves a centred shape but still approaches it from here; a shape from here moves with its
+// start.
+TEST(ShapeWaypoints, AShiftedShapeIsTheSameShapeMovedWithOrWithoutItsStart) {
+  ShapeRequest r;
+  r.kind = ShapeRequest::kCircle;
+  r.radius_x_m = r.radius_y_m = 0.02;
+  r.centred = true;
+  r.centre_m = {0.02, -0.01};
+  const Vector6 start = pose(0.01, 0.03, 0.2);
+  const Eigen::Vector2d shift(-0.01, 0.025);
+  const auto plain = shape_waypoints(r, start, 0.002), moved = shifted_shape_waypoints(r, start, shift, 0.002);
+  ASSERT_EQ(moved.size(), plain.size());
+  EXPECT_EQ(moved.front(), start) << "a centred shape is approached from where the mover is";
+  for (size_t i = 1; i < moved.size(); ++i) EXPECT_TRUE(moved[i].head<2>().isApprox(plain[i].head<2>() + shift)) << i;
+  r.centred = false;
+  const auto here = shape_waypoints(r, start, 0.002), here_moved = shifted_shape_waypoints(r, start, shift, 0.002);
+  ASSERT_EQ(here_moved.size(), here.size());
+  for (size_t i = 0; i < here.size(); ++i) {
+    EXPECT_TRUE(here_moved[i].head<2>().isApprox(here[i].head<2>() + shift)) << i;
+    EXPECT_EQ(here_moved[i].tail<4>(), here[i].tail<4>());
+  }
+}
+
 TEST(ShapeWaypoints, ARectangleFromHereIsItsCorners) {
   ShapeRequest r;
   r.kind = ShapeRequest::kRectangle;
