@@ -39,12 +39,17 @@ Vector6 pose(double x, double y, double yaw) {
   return p;
 }
 
-TEST(ShapeWaypoints, ACentredCircleIsApproachedAndGoneAroundWhereThePlannerRunsIt) {
+ShapeRequest circle_about(double radius_m, const Eigen::Vector2d& centre_m) {
   ShapeRequest r;
   r.kind = ShapeRequest::kCircle;
-  r.radius_x_m = r.radius_y_m = 0.05;
+  r.radius_x_m = r.radius_y_m = radius_m;
   r.centred = true;
-  r.centre_m = {0.02, -0.01};
+  r.centre_m = centre_m;
+  return r;
+}
+
+TEST(ShapeWaypoints, ACentredCircleIsApproachedAndGoneAroundWhereThePlannerRunsIt) {
+  ShapeRequest r = circle_about(0.05, {0.02, -0.01});
   r.loops = 2;
   const Vector6 start = pose(0.01, 0.03, 0.2);
   const auto w = shape_waypoints(r, start, 0.002);
@@ -58,11 +63,7 @@ TEST(ShapeWaypoints, ACentredCircleIsApproachedAndGoneAroundWhereThePlannerRunsI
 // A refusal's suggestion moves a centred shape but still approaches it from here; a shape from here moves with its
 // start.
 TEST(ShapeWaypoints, AShiftedShapeIsTheSameShapeMovedWithOrWithoutItsStart) {
-  ShapeRequest r;
-  r.kind = ShapeRequest::kCircle;
-  r.radius_x_m = r.radius_y_m = 0.02;
-  r.centred = true;
-  r.centre_m = {0.02, -0.01};
+  ShapeRequest r = circle_about(0.02, {0.02, -0.01});
   const Vector6 start = pose(0.01, 0.03, 0.2);
   const Eigen::Vector2d shift(-0.01, 0.025);
   const auto plain = shape_waypoints(r, start, 0.002), moved = shifted_shape_waypoints(r, start, shift, 0.002);
