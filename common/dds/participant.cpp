@@ -115,6 +115,23 @@ void place_on_shared_memory(fdds::DomainParticipantQos& qos, uint32_t block) {
   qos.wire_protocol().default_unicast_locator_list.push_back(shared_memory_locator(block + kUserPort));
 }
 
+// A tool's UDP receive buffer: what its samples wait in while the tool is not running. The recorder's 1 kHz streams
+// are some 6000 datagrams a second on the MagFloor; a datagram on loopback holds about its length plus 1 kB of the
+// socket's memory, so 4 MB rides out a tool held off its core for a few hundred ms (the kernel caps it at
+// net.core.rmem_max, which ./magfloor setup raises to this).
+constexpr int kToolReceiveBufferBytes = 4 * 1024 * 1024;
+
+// The participant's own copy of the profile's UDP transport, with the tool's receive buffer.
+void enlarge_udp_receive_buffer(fdds::DomainParticipantQos& qos) {
+  for (auto& t : qos.transport().user_transports) {
+    const auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t);
+    if (!udp) continue;
+    auto own = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*udp);
+    own->receiveBufferSize = kToolReceiveBufferBytes;
+    t = own;
+  }
+}
+
 bool has_shared_memory_transport(const fdds::DomainParticipantQos& qos) {
   if (qos.transport().use_builtin_transports) return true;
   return std::any_of(qos.transport().user_transports.begin(), qos.transport().user_transports.end(), [](const auto& t) {
@@ -151,6 +168,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     any.kind = LOCATOR_KIND_UDPv4;
     qos.wire_protocol().default_unicast_locator_list.clear();
     qos.wire_protocol().default_unicast_locator_list.push_back(any);
+    enlarge_udp_receive_buffer(qos);
   }
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
   // any writer's type, nested types included (DESIGN.md, Fast DDS notes). Every participant runs its client too:

@@ -45,8 +45,10 @@ struct ParticipantOptions {
   // A tool's samples come over UDP on loopback, its discovery over shared memory. A writer opens a reader's
   // shared-memory port on its first send to it, in the writing thread, and Fast DDS 2.9 first waits, up to its
   // 1 s healthy-check timeout, until that port's listener shows it is alive: a 1 kHz loop that sends to a tool
-  // just started on a busy host waits that long. A first UDP send is a non-blocking sendto. The spy's; the
-  // recorder, which must keep every sample at every rate, stays on shared memory, and so does ctl for now.
+  // just started on a busy host waits that long, in sleeps of a third of it (a MagFloor soak: a recorder joined, a
+  // controller cycle started 321 ms late and four sections failed safe; about one 333 ms sleep). A first UDP
+  // send is a non-blocking sendto. The spy's, the recorder's and ctl's; such a participant asks for a 4 MB
+  // receive buffer (participant.cpp), so that its samples wait in the socket while it is held off its core.
   bool samples_over_udp = false;
 };
 

@@ -97,9 +97,19 @@ class PlannerService : public ::testing::Test {
         p.pose_in_global(delay.front());
         delay.pop_front();
         p.frame_number(++frame);
-        poses.write(p);
+        // Counted once the planner's reader has matched, so that a count is a pose the planner was sent.
+        if (poses.write(p) && poses.matched() > 0) ++poses_sent_;
       }
     });
+  }
+  // Until the stand-in plant has sent the planner `n` poses.
+  bool wait_for_poses(int n, std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (poses_sent_ < n) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(5ms);
+    }
+    return true;
   }
 
   std::unique_ptr<Process> planner_;
@@ -110,6 +120,7 @@ class PlannerService : public ::testing::Test {
   eprosima::fastdds::dds::SampleInfo last_info_;  // its writer's sequence number: what was published, lost or not
   std::thread pose_thread_;
   std::atomic<bool> stop_poses_{false};
+  std::atomic<int> poses_sent_{0};
 };
 
 // It steps at 1 kHz; while the reference holds still it is published every 20 ms, while it moves every step.
@@ -201,7 +212,8 @@ TEST_F(PlannerService, ShapesAndTrajectoryFilesTheCoilsCannotHoldAreRefusedBefor
   const auto moved = ctl({"shape", "circle", "r=5mm", "cx=" + m[1].str() + "mm", "cy=" + m[2].str() + "mm", "v=50mm/s"});
   EXPECT_EQ(moved.exit_code, 0) << "the suggested centre: " << moved.output;
   ASSERT_EQ(ctl({"stop"}).exit_code, 0);
-  ASSERT_EQ(ctl({"goal", "yaw=0deg"}).exit_code, 0);
+  const auto align = ctl({"goal", "yaw=0deg"});
+  ASSERT_EQ(align.exit_code, 0) << align.output;
   ASSERT_TRUE(until([](const auto& r) { return r.position_in_global().gamma_rad() == 0; }, 5s));
   const auto aligned = ctl({"shape", "circle", "r=40mm", "v=100mm/s"});
   EXPECT_EQ(aligned.exit_code, 0) << "the same circle at yaw 0 holds all around: " << aligned.output;
@@ -261,7 +273,9 @@ TEST_F(PlannerService, RecordsAShapePlaysItAndLearnsFromThePose) {
   EXPECT_NE(refused.output.find("learning needs the measured pose"), std::string::npos) << refused.output;
 
   start_poses();
-  std::this_thread::sleep_for(300ms);
+  // The reference comes at 50 Hz at rest and the plant is 7 steps late: the first poses take a discovery and some
+  // 160 ms, then the planner must have had them for a few steps.
+  ASSERT_TRUE(wait_for_poses(5, 5s)) << "the stand-in plant sent the planner no pose";
   const std::string learned = file + ".learned";
   // ctl learn follows each run as the planner reports it (--detach would return at once): two runs of ~2 s each,
   // with the update in between.
