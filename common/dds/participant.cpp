@@ -168,6 +168,12 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     any.kind = LOCATOR_KIND_UDPv4;
     qos.wire_protocol().default_unicast_locator_list.clear();
     qos.wire_protocol().default_unicast_locator_list.push_back(any);
+    // Its discovery's unicast too: a service's event thread that sent endpoint discovery to a new shared-memory port
+    // would run that port's healthy check holding its participant's send mutex (RTPSParticipantImpl::sendSync),
+    // and every write of the service's loops would wait for it. The tool still hears the services' announcements
+    // on the shared-memory multicast port and sends to their shared-memory ports itself.
+    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
+    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(any);
     enlarge_udp_receive_buffer(qos);
   }
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
