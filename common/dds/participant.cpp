@@ -171,7 +171,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     // Its discovery's unicast too: a service's event thread that sent endpoint discovery to a new shared-memory port
     // would run that port's healthy check holding its participant's send mutex (RTPSParticipantImpl::sendSync),
     // and every write of the service's loops would wait for it. The tool still hears the services' announcements
-    // on the shared-memory multicast port and sends to their shared-memory ports itself.
+    // on discovery's UDP multicast and sends to their shared-memory ports itself, so a check waits in the tool.
     qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
     qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(any);
     enlarge_udp_receive_buffer(qos);

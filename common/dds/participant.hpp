@@ -42,13 +42,13 @@ struct ParticipantOptions {
   // A tool that joins the domain and leaves it again (spy, recorder, ctl): its shared-memory ports come from the
   // domain's client slots (common/launch/client_slots.hpp), so that the services' maps stop growing.
   bool client = false;
-  // A tool's samples come over UDP on loopback, its discovery over shared memory. A writer opens a reader's
-  // shared-memory port on its first send to it, in the writing thread, and Fast DDS 2.9 first waits, up to its
-  // 1 s healthy-check timeout, until that port's listener shows it is alive: a 1 kHz loop that sends to a tool
-  // just started on a busy host waits that long, in sleeps of a third of it (a MagFloor soak: a recorder joined, a
-  // controller cycle started 321 ms late and four sections failed safe; about one 333 ms sleep). A first UDP
-  // send is a non-blocking sendto. The spy's, the recorder's and ctl's; such a participant asks for a 4 MB
-  // receive buffer (participant.cpp), so that its samples wait in the socket while it is held off its core.
+  // A tool's samples and its discovery's unicast come over UDP on loopback; it sends to the services over shared
+  // memory. A writer opens a reader's shared-memory port on its first send to it, in the sending thread, and Fast
+  // DDS 2.9 first waits, up to its 1 s healthy-check timeout, until that port's listener shows it is alive, in
+  // sleeps of a third of it, holding the participant's send mutex: every write of that process waits with it (a
+  // MagFloor soak: a recorder joined, a controller cycle started 321 ms late and four sections failed safe). A
+  // first UDP send is a non-blocking sendto. The spy's, the recorder's and ctl's; such a participant asks for a
+  // 4 MB receive buffer (participant.cpp), so that its samples wait in the socket while it is held off its core.
   bool samples_over_udp = false;
 };
 
