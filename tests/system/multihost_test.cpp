@@ -318,7 +318,7 @@ class MagFloorRacks : public ::testing::Test {
     std::vector<std::string> hosts{"control"};
     for (const auto& sec : installation_.stator().sections()) hosts.push_back(sec.host());
     bed_ = std::make_unique<TestBed>(hosts);
-    // Fair scheduling for all (eight amplifiers and the writer on two cores, as in amplifier_system_test).
+    // Fair scheduling for the eight amplifiers on two cores, as in amplifier_system_test.
     env_ = {"MAGFLOOR_DDS_PROFILE=magfloor_lan", "MAGFLOOR_TEST_DDS_PROFILE=magfloor_lan", "MAGFLOOR_REALTIME=off"};
     for (const auto& sec : installation_.stator().sections()) {
       const std::string id = std::to_string(sec.id());
@@ -330,8 +330,13 @@ class MagFloorRacks : public ::testing::Test {
     const auto on = run_ctl_idempotent({"--installation", "magfloor-camera", "drives", "on"}, 10, 60s,
                                        bed_->on("control", {}, env_));
     ASSERT_EQ(on.exit_code, 0) << on.output;
+    // The writer stands in for the controller, and is scheduled as one: its loop real-time, so that a normal
+    // process beside the suite (a busy loop, a build) cannot hold it for the deadline before it is killed (seen:
+    // two sections failed safe 17 and 22 ms after the kill, their last targets 8 and 3 ms before it).
+    const std::vector<std::string> controller_env{"MAGFLOOR_DDS_PROFILE=magfloor_lan",
+                                                  "MAGFLOOR_TEST_DDS_PROFILE=magfloor_lan"};
     writer_ = std::make_unique<Process>(
-        bed_->on("control", {test_bin_path("mf-dds-peer"), "publish-targets", domain(), "8"}, env_));
+        bed_->on("control", {test_bin_path("mf-dds-peer"), "publish-targets", domain(), "8"}, controller_env));
     for (int s = 0; s < 8; ++s)
       ASSERT_TRUE(amplifiers_[s]->wait_for_output("section " + std::to_string(s) + ": idle -> active", 30s))
           << amplifiers_[s]->output();
