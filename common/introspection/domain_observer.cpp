@@ -1,6 +1,9 @@
 #include "common/introspection/domain_observer.hpp"
 
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastrtps/types/DynamicDataFactory.h>
+#include <fastrtps/types/DynamicTypeBuilderFactory.h>
+#include <fastrtps/types/TypeObjectFactory.h>
 
 #include "common/config/loader.hpp"
 #include "common/dds/clock.hpp"
@@ -8,8 +11,23 @@
 
 namespace mf::introspection {
 namespace fdds = eprosima::fastdds::dds;
+namespace ft = eprosima::fastrtps::types;
+
+namespace {
+
+// Fast DDS 2.9 makes these singletons on first use without a lock. Their first uses here are on other threads at
+// once (the taps' threads, the receive threads asking a key, discovery resolving a type): two factories were made,
+// one lost, and with it every DynamicData it held (LeakSanitizer, spy_churn_test). Made here, before any of them.
+void make_dynamic_type_factories() {
+  ft::TypeObjectFactory::get_instance();
+  ft::DynamicTypeBuilderFactory::get_instance();
+  ft::DynamicDataFactory::get_instance();
+}
+
+}  // namespace
 
 DomainObserver::DomainObserver(const ObserverOptions& options) : options_(options) {
+  make_dynamic_type_factories();
   table_ = config::load_topic_table(options.topic_table.empty() ? config::default_topic_table_file()
                                                                  : options.topic_table);
   graph_ = std::make_unique<DomainGraph>();
