@@ -96,23 +96,38 @@ bool has_udp_transport(const fdds::DomainParticipantQos& qos) {
   });
 }
 
-// One host: discovery's unicast and the user data on shared memory only (ports of this process's own, above), and
-// discovery's multicast (the participant announcements) on UDP. With both transports announcing unicast locators,
-// Fast DDS sends every message once over each: a 1 kHz stream would wake its reader twice per sample.
+eprosima::fastrtps::rtps::Locator_t udp_any_locator() {
+  eprosima::fastrtps::rtps::Locator_t any;  // 0.0.0.0: the profile's interfaces; port 0: Fast DDS numbers it
+  any.kind = LOCATOR_KIND_UDPv4;
+  return any;
+}
+
+// Discovery's multicast (the participant announcements) on UDP: 239.255.0.1, port filled in by domain (7400 + 250 d).
+void announce_on_udp_multicast(fdds::DomainParticipantQos& qos) {
+  auto& multicast_list = qos.wire_protocol().builtin.metatrafficMulticastLocatorList;
+  multicast_list.clear();
+  eprosima::fastrtps::rtps::Locator_t multicast;
+  multicast.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(multicast, 239, 255, 0, 1);
+  multicast.port = 0;
+  multicast_list.push_back(multicast);
+}
+
+// A service on one host: discovery's unicast and the user data on shared-memory ports of its own (above), each with
+// a UDP port beside it for the tools, which have no shared memory (ParticipantOptions::tool). Fast DDS sends every
+// message once over each transport a locator list names, so between services the low-rate traffic goes twice; the
+// 1 kHz streams do not: their readers announce their stream port alone (create_reader).
 void place_on_shared_memory(fdds::DomainParticipantQos& qos, uint32_t block) {
   auto& builtin = qos.wire_protocol().builtin;
+  auto& defaults = qos.wire_protocol().default_unicast_locator_list;
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficUnicastLocatorList.push_back(shared_memory_locator(block + kMetatrafficPort));
-  builtin.metatrafficMulticastLocatorList.clear();
-  if (has_udp_transport(qos)) {
-    eprosima::fastrtps::rtps::Locator_t multicast;  // 239.255.0.1, port filled in by domain (7400 + 250 d)
-    multicast.kind = LOCATOR_KIND_UDPv4;
-    eprosima::fastrtps::rtps::IPLocator::setIPv4(multicast, 239, 255, 0, 1);
-    multicast.port = 0;
-    builtin.metatrafficMulticastLocatorList.push_back(multicast);
-  }
-  qos.wire_protocol().default_unicast_locator_list.clear();
-  qos.wire_protocol().default_unicast_locator_list.push_back(shared_memory_locator(block + kUserPort));
+  defaults.clear();
+  defaults.push_back(shared_memory_locator(block + kUserPort));
+  if (!has_udp_transport(qos)) return;
+  builtin.metatrafficUnicastLocatorList.push_back(udp_any_locator());
+  defaults.push_back(udp_any_locator());
+  announce_on_udp_multicast(qos);
 }
 
 // A tool's UDP receive buffer: what its samples wait in while the tool is not running. The recorder's 1 kHz streams
@@ -130,6 +145,27 @@ void enlarge_udp_receive_buffer(fdds::DomainParticipantQos& qos) {
     own->receiveBufferSize = kToolReceiveBufferBytes;
     t = own;
   }
+}
+
+// A tool's transports: the profile's without shared memory (a profile on Fast DDS's built-in transports gets UDPv4
+// alone), and every locator on UDP.
+void place_on_udp_only(fdds::DomainParticipantQos& qos) {
+  auto& transport = qos.transport();
+  if (transport.use_builtin_transports) {
+    transport.use_builtin_transports = false;
+    transport.user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
+  auto& list = transport.user_transports;
+  list.erase(std::remove_if(list.begin(), list.end(), [](const auto& t) {
+               return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
+             }), list.end());
+  if (!has_udp_transport(qos)) return;
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(udp_any_locator());
+  qos.wire_protocol().default_unicast_locator_list.clear();
+  qos.wire_protocol().default_unicast_locator_list.push_back(udp_any_locator());
+  announce_on_udp_multicast(qos);
+  enlarge_udp_receive_buffer(qos);
 }
 
 bool has_shared_memory_transport(const fdds::DomainParticipantQos& qos) {
@@ -152,30 +188,11 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
     throw DdsError("participant profile '" + options.profile + "' is not in " + file);
   if (!options.name.empty()) qos.name(options.name);
   if (!options.discovery_server.empty()) make_discovery_client(qos, options.discovery_server);
+  if (options.tool) place_on_udp_only(qos);
   shared_memory_ = has_shared_memory_transport(qos);
   static std::atomic<int> participants_in_process{0};
   port_block_ = mf::launch::shm_port_block(getpid(), participants_in_process++);
-  if (options.client && shared_memory_) {
-    client_slot_ = mf::launch::ClientSlot::take(options.domain_id);
-    if (client_slot_) port_block_ = client_slot_->port_block();
-    else spdlog::debug("{}: every client slot of domain {} is taken; ports of this process's own", name_, options.domain_id);
-  }
   if (shared_memory_) place_on_shared_memory(qos, port_block_);
-  samples_over_udp_ = options.samples_over_udp && shared_memory_ && has_udp_transport(qos);
-  if (samples_over_udp_) {
-    // Port 0: Fast DDS gives it the participant's user port and moves on past one in use (its locator mutation).
-    eprosima::fastrtps::rtps::Locator_t any;  // 0.0.0.0: the profile's interfaces
-    any.kind = LOCATOR_KIND_UDPv4;
-    qos.wire_protocol().default_unicast_locator_list.clear();
-    qos.wire_protocol().default_unicast_locator_list.push_back(any);
-    // Its discovery's unicast too: a service's event thread that sent endpoint discovery to a new shared-memory port
-    // would run that port's healthy check holding its participant's send mutex (RTPSParticipantImpl::sendSync),
-    // and every write of the service's loops would wait for it. The tool still hears the services' announcements
-    // on discovery's UDP multicast and sends to their shared-memory ports itself, so a check waits in the tool.
-    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
-    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(any);
-    enlarge_udp_receive_buffer(qos);
-  }
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
   // any writer's type, nested types included (DESIGN.md, Fast DDS notes). Every participant runs its client too:
   // Fast DDS 2.9 matches a server's request reader with every peer, and a peer without the client has no request
@@ -184,7 +201,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   qos.wire_protocol().builtin.typelookup_config.use_server = true;
   qos.wire_protocol().builtin.typelookup_config.use_client = true;
   fdds::DomainParticipantListener* listener = options.listener;
-  if (!listener && !options.client) listener = (peer_log_ = std::make_unique<PeerLog>(name_)).get();
+  if (!listener && !options.tool) listener = (peer_log_ = std::make_unique<PeerLog>(name_)).get();
   participant_ = factory->create_participant(options.domain_id, qos, listener, fdds::StatusMask::none());
   if (!participant_)
     throw DdsError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +
@@ -202,7 +219,6 @@ Participant::~Participant() {
   participant_->unregister_content_filter_factory(kSectionFilterClass);
   participant_->unregister_content_filter_factory(kSectionReportFilterClass);
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  if (client_slot_) client_slot_->release_clean();
 }
 
 fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport& type) {
@@ -266,9 +282,9 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* description
   // nothing when a shared-memory port cannot be opened because another process has it): no new thread, try the next.
   fdds::DomainParticipantQos participant_qos;
   participant_->get_qos(participant_qos);
-  const bool udp = (!shared_memory_ || samples_over_udp_) && has_udp_transport(participant_qos);
+  const bool udp = !shared_memory_ && has_udp_transport(participant_qos);
   auto candidate = [&](int attempt) -> std::optional<eprosima::fastrtps::rtps::Locator_t> {
-    if (shared_memory_ && !samples_over_udp_) {
+    if (shared_memory_) {
       if (attempt >= kStreamPortAttempts) return std::nullopt;
       return shared_memory_locator(port_block_ + kStreamPort +
                                    static_cast<uint32_t>(attempt) * 4u * mf::launch::kPortBlockStride);

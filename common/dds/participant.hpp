@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "common/dds/peer_log.hpp"
-#include "common/launch/client_slots.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -39,17 +38,17 @@ struct ParticipantOptions {
   std::string discovery_server;                // "ip:port": become a client of that discovery server
   // Told of discovery (participants, endpoints, types): the spy's. Not owned; must outlive the participant.
   eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
-  // A tool that joins the domain and leaves it again (spy, recorder, ctl): its shared-memory ports come from the
-  // domain's client slots (common/launch/client_slots.hpp), so that the services' maps stop growing.
-  bool client = false;
-  // A tool's samples and its discovery's unicast come over UDP on loopback; it sends to the services over shared
-  // memory. A writer opens a reader's shared-memory port on its first send to it, in the sending thread, and Fast
-  // DDS 2.9 first waits, up to its 1 s healthy-check timeout, until that port's listener shows it is alive, in
-  // sleeps of a third of it, holding the participant's send mutex: every write of that process waits with it (a
-  // MagFloor soak: a recorder joined, a controller cycle started 321 ms late and four sections failed safe). A
-  // first UDP send is a non-blocking sendto. The spy's, the recorder's and ctl's; such a participant asks for a
-  // 4 MB receive buffer (participant.cpp), so that its samples wait in the socket while it is held off its core.
-  bool samples_over_udp = false;
+  // A tool that joins the domain and leaves it again (spy, recorder, ctl) shares no memory with the services: it
+  // has no shared-memory transport, and all it sends and receives goes over UDP on loopback (the services announce
+  // a UDP unicast locator beside their shared-memory ones for it, participant.cpp). A process killed while it
+  // pushes into a shared-memory port holds that port's interprocess mutex for good: the port's listener and every
+  // other writer to it lose 1 s on a timed-out lock each and then make the port anew, and a client that opened it
+  // meanwhile wrote into a port no one listened on (measured: a `ctl status` right after a killed `ctl events
+  // --follow` heard nothing for 3 s, 1 run in 6 of 20 kills; the controller logged "owner died without unlocking").
+  // A first UDP send is a non-blocking sendto, where a first shared-memory send runs Fast DDS's 1 s healthy check
+  // holding the participant's send mutex. Such a participant asks for a 4 MB receive buffer (participant.cpp), so
+  // that its samples wait in the socket while it is held off its core.
+  bool tool = false;
 };
 
 // $MAGFLOOR_QOS_FILE, else deploy/qos/magfloor_qos.xml of the source tree the binary was built from.
@@ -126,10 +125,8 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   bool shared_memory_ = false;
-  bool samples_over_udp_ = false;  // ParticipantOptions::samples_over_udp, where the profile has UDP
   uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
   std::unique_ptr<PeerLog> peer_log_;  // a service's, when no listener was given; outlives the participant
-  std::optional<mf::launch::ClientSlot> client_slot_;  // a client's, released clean once the participant is gone
   mutable std::mutex stream_mutex_;
   eprosima::fastrtps::rtps::LocatorList_t stream_locators_;  // empty until opened
   bool stream_port_failed_ = false;                           // none could be opened: the default locators

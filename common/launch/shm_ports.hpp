@@ -13,7 +13,7 @@ namespace mf::launch {
 inline constexpr uint32_t kPortBlockBase = 0x40000000u;
 inline constexpr uint32_t kPortBlockStride = 0x01000000u;  // four ports per pid, pid_max <= 2^22
 // Participants 0..3 of a process, each with four stream-port attempts a block apart (participant.cpp).
-inline constexpr uint64_t kProcessPortsEnd = kPortBlockBase + 16ull * kPortBlockStride;  // the client slots lie above
+inline constexpr uint64_t kProcessPortsEnd = kPortBlockBase + 16ull * kPortBlockStride;
 enum ShmPortRole : uint32_t { kMetatrafficPort = 0, kUserPort = 1, kStreamPort = 2 };
 
 inline uint32_t shm_port_block(pid_t pid, int participant_in_process) {

@@ -17,7 +17,6 @@
 
 #include "common/config/domain_environment.hpp"
 #include "common/config/loader.hpp"
-#include "common/launch/client_slots.hpp"
 #include "common/launch/domain_lock.hpp"
 #include "common/launch/launch_plan.hpp"
 #include "common/launch/spawn.hpp"
@@ -85,9 +84,6 @@ int main(int argc, char** argv) {
   if (const auto cleaned = mf::launch::clean_stale_shared_memory(); cleaned.ports_removed + cleaned.segments_removed > 0)
     std::printf("removed %d shared-memory ports and %d segments that crashed DDS processes left in /dev/shm\n",
                 cleaned.ports_removed, cleaned.segments_removed);
-  // No service of this domain runs yet: the slots killed tools left busy can be used again (client_slots.hpp).
-  if (const int freed = mf::launch::reset_abandoned_client_slots(domain_id); freed > 0)
-    std::printf("freed %d client port slot(s) that killed tools left on domain %u\n", freed, domain_id);
   // The services die with this process (PR_SET_PDEATHSIG, common/service/runtime.cpp).
   setenv("MAGFLOOR_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
 

@@ -75,8 +75,8 @@ uint32_t resolve_domain(const Options& o) {
   return mf::config::load_installation_file(file).network().domain_id();
 }
 
-// Ctrl-C ends --watch and --follow through the destructors: the participant leaves the domain and its client slot
-// is marked clean (a killed client's slot is never handed out again, common/launch/client_slots.hpp).
+// Ctrl-C ends --watch and --follow through the destructors: the participant leaves the domain, and the services
+// drop it at once instead of at its lease's end.
 volatile sig_atomic_t g_interrupted = 0;
 void on_interrupt(int) { g_interrupted = 1; }
 void stop_on_interrupt() {
@@ -88,8 +88,7 @@ std::unique_ptr<mf::dds::Participant> make_participant(uint32_t domain) {
   mf::dds::ParticipantOptions p;
   p.domain_id = domain;
   p.name = "magfloorctl/" + std::to_string(getpid());
-  p.client = true;
-  p.samples_over_udp = true;  // never holds a loop's first send to it (participant.hpp)
+  p.tool = true;  // shares no memory with the services (participant.hpp)
   if (const char* profile = std::getenv("MAGFLOOR_DDS_PROFILE"); profile && *profile) p.profile = profile;
   if (const char* server = std::getenv("MAGFLOOR_DISCOVERY_SERVER"); server && *server) p.discovery_server = server;
   return std::make_unique<mf::dds::Participant>(p);

@@ -45,8 +45,7 @@ int main(int argc, char** argv) {
   options.out_dir = out;
   options.max_file_bytes = static_cast<uint64_t>(max_file_mb * 1024 * 1024);
   options.observer.participant.name = "recorder/" + std::to_string(getpid());
-  options.observer.participant.client = true;
-  options.observer.participant.samples_over_udp = true;  // never holds a loop's first send to it (participant.hpp)
+  options.observer.participant.tool = true;  // shares no memory with the services (participant.hpp)
   try {
     mf::introspection::Recorder recorder(options);
     std::printf("recording %s to %s%s\n", topics.c_str(), out.c_str(), options.on_run ? " (per run)" : "");

@@ -284,8 +284,7 @@ int main(int argc, char** argv) {
     mf::introspection::SpyOptions options;
     options.participant = o.participant;
     options.participant.name = "spy/" + std::to_string(getpid());
-    options.participant.client = true;
-    options.participant.samples_over_udp = true;  // never holds a loop's first send to it (participant.hpp)
+    options.participant.tool = true;  // shares no memory with the services (participant.hpp)
     Spy spy(options);
     spy.set_topic_filter(mf::diagnostics::TopicPattern(o.topics));
     spy.set_content_filter(mf::diagnostics::ContentFilter(o.where));

@@ -139,20 +139,30 @@ TEST_F(UpTest, TheFirstUpMakesTheTableShowingItsProgressAndThenLevitates) {
   std::filesystem::remove_all(cache);
 }
 
-// Issue 26: a client killed with SIGKILL must not deafen the next. 20 times in a row a `ctl events --follow` joins
-// and is killed (its port slot is left abandoned, its ports marked "not ok" by the services); every `ctl status`
-// after it answers. Killed clients' slots are skipped, and past the 16 slots a client numbers its ports by its
-// process, as a service does (common/launch/client_slots.hpp).
+// The shared-memory files a process has mapped (/proc/<pid>/maps): Fast DDS's ports and segments live in /dev/shm.
+std::vector<std::string> shared_memory_maps(pid_t pid) {
+  std::vector<std::string> found;
+  std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+  for (std::string line; std::getline(maps, line);)
+    if (line.find("/dev/shm/") != std::string::npos) found.push_back(line);
+  return found;
+}
+
+// Issue 26: a client killed with SIGKILL must not deafen the next, nor disturb the stack. 20 times in a row a
+// `ctl events --follow` joins and is killed; every `ctl status` after it answers, and no service has had to make
+// one of its shared-memory ports anew: a tool shares no memory with the services (ParticipantOptions::tool), so
+// its death leaves no port's mutex held (before, 1 run in 6 had a status hear nothing for 3 s after such a kill).
 TEST_F(UpTest, TwentyKilledClientsInARowNeverDeafenTheNext) {
   Process up({bin_path("magfloor-launch"), "--installation", "prototype64-camera", "--domain", domain()});
   ASSERT_TRUE(up.wait_for_output("look:", 10s)) << up.output();
   auto first = ctl({"status"});
   for (int attempt = 0; attempt < 10 && first.exit_code != 0; ++attempt) first = ctl({"status"});
   ASSERT_EQ(first.exit_code, 0) << first.output;
+  const size_t kills_from = up.output().size();
   for (int i = 0; i < 20; ++i) {
     const size_t log_from = up.output().size();
     Process follow({bin_path("magfloorctl"), "--domain", domain(), "events", "--follow"});
-    std::this_thread::sleep_for(800ms);  // joined and matched: the services have sent to its ports
+    std::this_thread::sleep_for(800ms);  // joined and matched: it has sent to the services, they to it
     follow.signal(SIGKILL);
     follow.wait(5s);
     const auto status = ctl({"status", "--timeout", "3"});
@@ -162,34 +172,24 @@ TEST_F(UpTest, TwentyKilledClientsInARowNeverDeafenTheNext) {
     ASSERT_NE(status.output.find("services (7)"), std::string::npos)
         << "after kill " << i + 1 << ": " << status.output << "\nthe stack:\n" << log;
   }
+  EXPECT_EQ(up.output().find("RTPS_TRANSPORT_SHM", kills_from), std::string::npos)
+      << "a service's shared-memory port was disturbed:\n" << up.output().substr(kills_from);
   up.signal(SIGINT);
   const int status = up.wait(30s);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << up.output();
-  for (int slot = 0; slot < 16; ++slot)
-    std::remove(("/tmp/magfloor-client-d" + domain() + "-" + std::to_string(slot) + ".lock").c_str());
 }
 
-// Ctrl-C on a following client ends it cleanly: it leaves the domain and gives its shared-memory port slot back
-// clean, so that the next tool may take those ports (a killed one's are never handed out again).
-TEST_F(UpTest, CtrlCOnEventsFollowEndsItCleanlyAndFreesItsPortSlot) {
-  const std::string slot = "/tmp/magfloor-client-d" + domain() + "-0.lock";
-  std::remove(slot.c_str());
+// Ctrl-C on a following client ends it cleanly (it leaves the domain); while it ran it had mapped no shared memory.
+TEST_F(UpTest, CtrlCOnEventsFollowEndsItCleanlyAndItMapsNoSharedMemory) {
   Process follow({bin_path("magfloorctl"), "--domain", domain(), "events", "--follow"});
   std::this_thread::sleep_for(1500ms);
-  {
-    std::ifstream in(slot);
-    std::string state;
-    std::getline(in, state);
-    EXPECT_EQ(state, "busy") << "the client did not take slot 0 of its domain";
-  }
+  ASSERT_TRUE(std::filesystem::exists("/proc/" + std::to_string(follow.pid()) + "/maps")) << follow.output();
+  const auto maps = shared_memory_maps(follow.pid());
+  EXPECT_TRUE(maps.empty()) << "the client mapped " << maps.size() << " shared-memory file(s), the first: "
+                            << (maps.empty() ? "" : maps.front());
   follow.signal(SIGINT);
   const int status = follow.wait(10s);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << follow.output();
-  std::ifstream in(slot);
-  std::string state;
-  std::getline(in, state);
-  EXPECT_EQ(state, "clean");
-  std::remove(slot.c_str());
 }
 
 TEST_F(UpTest, ABrokenConfigStartsNothing) {
