@@ -78,7 +78,9 @@ class PlannerService : public ::testing::Test {
       if (next_reference(100ms) && pred(last_)) return true;
     return false;
   }
-  // A stand-in plant: the pose is the reference 7 ms late.
+  // A stand-in plant: the pose is the reference 7 steps late, sent every millisecond as the camera's is. (Sent once
+  // per reference it came at 50 Hz at rest, and the planner holds a pose fresh for 20 ms: a `learn` that fell
+  // between two of them was refused.)
   void start_poses() {
     pose_thread_ = std::thread([this] {
       mf::dds::Writer<mf::msg::MoverPosePubSubType> poses(*participant_, mf::dds::kPoseTopic);
@@ -91,11 +93,12 @@ class PlannerService : public ::testing::Test {
       p.source(mf::msg::POSE_SOURCE_CAMERA);
       uint32_t frame = 0;
       while (!stop_poses_) {
-        if (!refs.wait_for_data(20ms) || !refs.take_latest(r)) continue;
-        delay.push_back(r.position_in_global());
+        if (refs.wait_for_data(1ms) && refs.take_latest(r)) {
+          delay.push_back(r.position_in_global());
+          if (delay.size() > 8) delay.pop_front();
+        }
         if (delay.size() < 8) continue;
         p.pose_in_global(delay.front());
-        delay.pop_front();
         p.frame_number(++frame);
         // Counted once the planner's reader has matched, so that a count is a pose the planner was sent.
         if (poses.write(p) && poses.matched() > 0) ++poses_sent_;
