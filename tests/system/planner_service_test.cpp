@@ -78,7 +78,7 @@ class PlannerService : public ::testing::Test {
       if (next_reference(100ms) && pred(last_)) return true;
     return false;
   }
-  // A stand-in plant: the pose is the reference 7 steps late, sent every millisecond as the camera's is. (Sent once
+  // A stand-in plant: the pose is the reference 7 steps late, sent every millisecond as pose-fusion does. (Sent once
   // per reference it came at 50 Hz at rest, and the planner holds a pose fresh for 20 ms: a `learn` that fell
   // between two of them was refused.)
   void start_poses() {
