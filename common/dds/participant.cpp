@@ -113,19 +113,22 @@ void announce_on_udp_multicast(fdds::DomainParticipantQos& qos) {
   multicast_list.push_back(multicast);
 }
 
-// A service on one host: discovery's unicast and the user data on shared-memory ports of its own (above), each with
-// a UDP port beside it for the tools, which have no shared memory (ParticipantOptions::tool). Fast DDS sends every
-// message once over each transport a locator list names, so between services the low-rate traffic goes twice; the
-// 1 kHz streams do not: their readers announce their stream port alone (create_reader).
-void place_on_shared_memory(fdds::DomainParticipantQos& qos, uint32_t block) {
-  auto& builtin = qos.wire_protocol().builtin;
+// Discovery's unicast and the user data on one host: a service's on shared-memory ports of its own (above, `block`),
+// each with a UDP port beside it for the tools; a tool's (no block: it has no shared memory, ParticipantOptions::tool)
+// on UDP alone. Fast DDS sends every message once over each transport a locator list names, so between services the
+// low-rate traffic goes twice; the 1 kHz streams do not: their readers announce their stream port alone
+// (create_reader).
+void place_unicast_locators(fdds::DomainParticipantQos& qos, std::optional<uint32_t> block) {
+  auto& metatraffic = qos.wire_protocol().builtin.metatrafficUnicastLocatorList;
   auto& defaults = qos.wire_protocol().default_unicast_locator_list;
-  builtin.metatrafficUnicastLocatorList.clear();
-  builtin.metatrafficUnicastLocatorList.push_back(shared_memory_locator(block + kMetatrafficPort));
+  metatraffic.clear();
   defaults.clear();
-  defaults.push_back(shared_memory_locator(block + kUserPort));
+  if (block) {
+    metatraffic.push_back(shared_memory_locator(*block + kMetatrafficPort));
+    defaults.push_back(shared_memory_locator(*block + kUserPort));
+  }
   if (!has_udp_transport(qos)) return;
-  builtin.metatrafficUnicastLocatorList.push_back(udp_any_locator());
+  metatraffic.push_back(udp_any_locator());
   defaults.push_back(udp_any_locator());
   announce_on_udp_multicast(qos);
 }
@@ -148,7 +151,7 @@ void enlarge_udp_receive_buffer(fdds::DomainParticipantQos& qos) {
 }
 
 // A tool's transports: the profile's without shared memory (a profile on Fast DDS's built-in transports gets UDPv4
-// alone), and every locator on UDP.
+// alone), every locator on UDP, and the tool's receive buffer.
 void place_on_udp_only(fdds::DomainParticipantQos& qos) {
   auto& transport = qos.transport();
   if (transport.use_builtin_transports) {
@@ -159,12 +162,7 @@ void place_on_udp_only(fdds::DomainParticipantQos& qos) {
   list.erase(std::remove_if(list.begin(), list.end(), [](const auto& t) {
                return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
              }), list.end());
-  if (!has_udp_transport(qos)) return;
-  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
-  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(udp_any_locator());
-  qos.wire_protocol().default_unicast_locator_list.clear();
-  qos.wire_protocol().default_unicast_locator_list.push_back(udp_any_locator());
-  announce_on_udp_multicast(qos);
+  place_unicast_locators(qos, std::nullopt);
   enlarge_udp_receive_buffer(qos);
 }
 
@@ -192,7 +190,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   shared_memory_ = has_shared_memory_transport(qos);
   static std::atomic<int> participants_in_process{0};
   port_block_ = mf::launch::shm_port_block(getpid(), participants_in_process++);
-  if (shared_memory_) place_on_shared_memory(qos, port_block_);
+  if (shared_memory_) place_unicast_locators(qos, port_block_);
   // Writers announce TypeInformation; the type lookup service answers for the full types, so that a spy resolves
   // any writer's type, nested types included (DESIGN.md, Fast DDS notes). Every participant runs its client too:
   // Fast DDS 2.9 matches a server's request reader with every peer, and a peer without the client has no request

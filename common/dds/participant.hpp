@@ -89,8 +89,8 @@ class Participant {
   // A DataReader of this participant's subscriber. A `stream` reader (a 1 kHz topic, TopicSpec::stream) takes its
   // samples on the process's stream port: a shared-memory port of its own, announced alone, so that a writer on
   // this host sends each sample once, over shared memory (the profile's UDP transport would carry every sample a
-  // second time), and Fast DDS's thread on that port is the one that feeds the loops (stream_threads()). Where the
-  // profile has no shared memory (across hosts), the stream port is a UDP port of its own, for the same thread.
+  // second time), and Fast DDS's thread on that port is the one that feeds the loops (stream_threads()). Without
+  // shared memory (across hosts, or a tool), the stream port is a UDP port of its own, for the same thread.
   eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::TopicDescription* description,
                                                     eprosima::fastdds::dds::DataReaderQos qos,
                                                     eprosima::fastdds::dds::DataReaderListener* listener,

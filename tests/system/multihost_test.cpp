@@ -319,7 +319,9 @@ class MagFloorRacks : public ::testing::Test {
     for (const auto& sec : installation_.stator().sections()) hosts.push_back(sec.host());
     bed_ = std::make_unique<TestBed>(hosts);
     // Fair scheduling for the eight amplifiers on two cores, as in amplifier_system_test.
-    env_ = {"MAGFLOOR_DDS_PROFILE=magfloor_lan", "MAGFLOOR_TEST_DDS_PROFILE=magfloor_lan", "MAGFLOOR_REALTIME=off"};
+    const std::vector<std::string> lan{"MAGFLOOR_DDS_PROFILE=magfloor_lan", "MAGFLOOR_TEST_DDS_PROFILE=magfloor_lan"};
+    env_ = lan;
+    env_.push_back("MAGFLOOR_REALTIME=off");
     for (const auto& sec : installation_.stator().sections()) {
       const std::string id = std::to_string(sec.id());
       amplifiers_.push_back(std::make_unique<Process>(bed_->on(
@@ -333,10 +335,8 @@ class MagFloorRacks : public ::testing::Test {
     // The writer stands in for the controller, and is scheduled as one: its loop real-time, so that a normal
     // process beside the suite (a busy loop, a build) cannot hold it for the deadline before it is killed (seen:
     // two sections failed safe 17 and 22 ms after the kill, their last targets 8 and 3 ms before it).
-    const std::vector<std::string> controller_env{"MAGFLOOR_DDS_PROFILE=magfloor_lan",
-                                                  "MAGFLOOR_TEST_DDS_PROFILE=magfloor_lan"};
     writer_ = std::make_unique<Process>(
-        bed_->on("control", {test_bin_path("mf-dds-peer"), "publish-targets", domain(), "8"}, controller_env));
+        bed_->on("control", {test_bin_path("mf-dds-peer"), "publish-targets", domain(), "8"}, lan));
     for (int s = 0; s < 8; ++s)
       ASSERT_TRUE(amplifiers_[s]->wait_for_output("section " + std::to_string(s) + ": idle -> active", 30s))
           << amplifiers_[s]->output();
