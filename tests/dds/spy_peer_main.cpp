@@ -1,5 +1,8 @@
 // The writers the spy and recorder tests watch, in their own process:
-//   mf-spy-peer pose DOMAIN RATE_HZ SECONDS    mf/pose at RATE_HZ, values a function of the frame number
+//   mf-spy-peer pose DOMAIN RATE_HZ SECONDS [MATCH_S]
+//                                              mf/pose at RATE_HZ, values a function of the frame number; with
+//                                              MATCH_S, waits that long for a reader (a recorder taps a topic only
+//                                              once it has seen its writer, so its tap can come seconds after)
 //   mf-spy-peer probe DOMAIN RATE_HZ SECONDS   mf/probe/status, a type the spy is not compiled with
 //   mf-spy-peer runs DOMAIN                    mf/pose at 1 kHz and two planner runs with log_run set
 //   mf-spy-peer lossy DOMAIN RATE_HZ SECONDS   mf/pose at RATE_HZ, and on mf/events every 200 ms the samples two
@@ -43,10 +46,12 @@ std::unique_ptr<mf::dds::Participant> make_participant(uint32_t domain) {
   return std::make_unique<mf::dds::Participant>(o);
 }
 
-int publish_pose(mf::dds::Participant& p, double rate_hz, double seconds) {
+int publish_pose(mf::dds::Participant& p, double rate_hz, double seconds, double match_s) {
   mf::dds::Writer<mf::msg::MoverPosePubSubType> writer(p, mf::dds::kPoseTopic);
-  writer.wait_for_readers(1, std::chrono::seconds(1));  // a recorder started first gets the first sample
-  std::printf("ready\n");
+  // A reader that exists first gets the first sample: it was made knowing this writer, so once the writer has
+  // matched it both sides have.
+  const bool matched = writer.wait_for_readers(1, std::chrono::milliseconds(static_cast<int64_t>(match_s * 1000)));
+  std::printf("ready (%s)\n", matched ? "a reader matched" : "no reader yet");
   std::fflush(stdout);
   Ticker tick(rate_hz);
   const auto n = static_cast<uint32_t>(rate_hz * seconds);
@@ -150,14 +155,15 @@ int publish_lossy(mf::dds::Participant& p, double rate_hz, double seconds) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: mf-spy-peer pose|probe|runs|lossy DOMAIN [RATE_HZ SECONDS]\n");
+    std::fprintf(stderr, "usage: mf-spy-peer pose|probe|runs|lossy DOMAIN [RATE_HZ SECONDS [MATCH_S]]\n");
     return 2;
   }
   const std::string mode = argv[1];
   auto p = make_participant(static_cast<uint32_t>(std::atoi(argv[2])));
   const double rate = argc > 3 ? std::atof(argv[3]) : 1000;
   const double seconds = argc > 4 ? std::atof(argv[4]) : 10;
-  if (mode == "pose") return publish_pose(*p, rate, seconds);
+  const double match_s = argc > 5 ? std::atof(argv[5]) : 1;
+  if (mode == "pose") return publish_pose(*p, rate, seconds, match_s);
   if (mode == "probe") return publish_probe(*p, rate, seconds);
   if (mode == "runs") return publish_runs(*p);
   if (mode == "lossy") return publish_lossy(*p, rate, seconds);

@@ -225,7 +225,10 @@ TEST(Recorder, RecordsOneKilohertzForThirtySecondsWithoutDrops) {
   std::filesystem::remove_all(dir);
   Process recorder({bin_path("magfloor-recorder"), "--domain", domain_arg(), "--topics", "mf/pose", "--out", dir.string()});
   ASSERT_TRUE(recorder.wait_for_output("recording", 10s));
-  Process pose = peer("pose", 1000, 30);
+  Process pose({test_bin_path("mf-spy-peer"), "pose", domain_arg(), "1000", "30", "20"});
+  ASSERT_TRUE(pose.wait_for_output("ready", 30s));
+  ASSERT_NE(pose.output().find("a reader matched"), std::string::npos)
+      << "the recorder's reader did not match the writer within 20 s: " << pose.output();
   ASSERT_EQ(pose.wait(60s), 0);
   ASSERT_NE(pose.output().find("published 30000"), std::string::npos) << pose.output();
   std::this_thread::sleep_for(1s);

@@ -78,20 +78,29 @@ class Levitation : public ::testing::Test {
     }
     return false;
   }
-  // Waits until the mover is off the stator, within `band` of (x, 6 mm), for 300 ms.
-  bool wait_levitating(double x, double band, std::chrono::seconds timeout) {
+  // Waits until the mover is off the stator, within `band` of (x, 6 mm), for 300 ms; a failure says what the truth
+  // reader last saw, or that it saw nothing.
+  ::testing::AssertionResult wait_levitating(double x, double band, std::chrono::seconds timeout) {
     const auto until = std::chrono::steady_clock::now() + timeout;
-    int good = 0;
+    int good = 0, seen = 0;
     mf::msg::SimTruth t;
     while (std::chrono::steady_clock::now() < until) {
       if (!truth_->wait_for_data(100ms) || !truth_->take_latest(t)) continue;
+      ++seen;
       const auto& p = t.pose_in_global();
       const bool ok = !t.resting() && std::abs(p.z_m() - 0.006) < band && std::abs(p.x_m() - x) < band &&
                       std::abs(p.y_m()) < band;
       good = ok ? good + 1 : 0;
-      if (good > 30) return true;
+      if (good > 30) return ::testing::AssertionSuccess();
     }
-    return false;
+    if (seen == 0)
+      return ::testing::AssertionFailure() << "no true pose arrived in " << timeout.count() << " s (truth writers matched: "
+                                           << truth_->matched() << ")\n";
+    const auto& p = t.pose_in_global();
+    return ::testing::AssertionFailure() << "not within " << band * 1e3 << " mm of (" << x * 1e3 << ", 0, 6) mm in "
+                                         << timeout.count() << " s; the last of " << seen << " true poses: (" << p.x_m() * 1e3
+                                         << ", " << p.y_m() * 1e3 << ", " << p.z_m() * 1e3 << ") mm"
+                                         << (t.resting() ? ", resting" : "") << "\n";
   }
   Deviation measure(double x, std::chrono::seconds span) {
     Deviation d;
