@@ -2,8 +2,9 @@
 // over MAGFLOOR_CPU_SECONDS (60 s by default) of levitation, the part its real-time threads ran, the stack's total,
 // and whether it held (no shut-off in the window). In the same run, first, a bare Fast DDS relay: the latency
 // probe's relay in ping mode (read mf/pose at 1 kHz, write mf/coil_targets) with the services' QoS profiles,
-// stream port and real-time policy, and nothing of a service; the relay services (pose-fusion, planner, camera-gw)
-// are shown against it. CPU is the scheduler's own run time of every thread (/proc/PID/task/*/schedstat), in
+// stream port and real-time policy, and nothing of a service, writing to one reader and to two; each relay service
+// (pose-fusion, planner, camera-gw) is shown against the bare relay with as many readers as its stream has in the
+// stack, since every reader on shared memory costs the writer a push and a wake-up. CPU is the scheduler's own run time of every thread (/proc/PID/task/*/schedstat), in
 // percent of one core. Each stack runs on a DDS domain and sensor port of its own.
 #include <benchmark/benchmark.h>
 #include <signal.h>
@@ -11,8 +12,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "common/dds/clock.hpp"
 #include "common/dds/reader.hpp"
@@ -32,7 +35,13 @@ double seconds() {
 
 int64_t wall_window_ns() { return static_cast<int64_t>(seconds() * 1e9); }
 
-double g_bare_relay_pct = 0;
+// The bare relay's CPU by its number of readers (1, 2).
+std::map<int, double> g_bare_relay_pct;
+
+// How many readers each relay service's 1 kHz stream has in a levitating stack (deploy/topics.textproto, the
+// services among its readers): mf/pose the controller and the planner; mf/reference the controller;
+// mf/sensor/camera pose-fusion.
+const std::map<std::string, int> kRelayReaders{{"pose-fusion", 2}, {"planner/0", 1}, {"camera-gw", 1}};
 
 struct Usage {
   double pct = 0, realtime_pct = 0;
@@ -56,23 +65,28 @@ std::map<std::string, Usage> measure(const std::map<std::string, pid_t>& pids, i
   return out;
 }
 
+// Argument: the relay's readers (sinks).
 void BM_BareFastDdsRelay(benchmark::State& state) {
   using mf::testing::Process;
   const std::string probe = mf::testing::test_bin_path("mf-latency-probe");
   const std::string domain = "213", secs = std::to_string(seconds() + 10);
+  const int readers = static_cast<int>(state.range(0));
   for (auto _ : state) {
     mf::testing::clean_dds_shared_memory();
-    Process sink({probe, "sink", domain, secs, "3"});
+    std::vector<std::unique_ptr<Process>> sinks;
+    for (int i = 0; i < readers; ++i) sinks.push_back(std::make_unique<Process>(std::vector<std::string>{probe, "sink", domain, secs, "3"}));
     Process relay({probe, "relay", domain, "ping"});
-    sink.wait_for_output("ready", 20s);
+    for (auto& sink : sinks) sink->wait_for_output("ready", 20s);
     relay.wait_for_output("ready", 20s);
     Process source({probe, "source", domain, secs});
     std::this_thread::sleep_for(3s);  // streaming
-    const auto use = measure({{"source", source.pid()}, {"relay", relay.pid()}, {"sink", sink.pid()}}, wall_window_ns());
-    g_bare_relay_pct = use.at("relay").pct;
+    std::map<std::string, pid_t> pids{{"source", source.pid()}, {"relay", relay.pid()}};
+    for (int i = 0; i < readers; ++i) pids["sink" + std::to_string(i)] = sinks[static_cast<size_t>(i)]->pid();
+    const auto use = measure(pids, wall_window_ns());
+    g_bare_relay_pct[readers] = use.at("relay").pct;
     state.counters["relay_pct"] = use.at("relay").pct;
     state.counters["source_pct"] = use.at("source").pct;
-    state.counters["sink_pct"] = use.at("sink").pct;
+    state.counters["sink_pct"] = use.at("sink0").pct;
   }
 }
 
@@ -120,9 +134,9 @@ void levitating_stack(benchmark::State& state, const std::string& installation, 
     state.counters["total"] = total;
     state.counters["realtime"] = realtime;
     state.counters["held"] = held ? 1 : 0;
-    if (g_bare_relay_pct > 0)
-      for (const char* relay : {"pose-fusion", "planner/0", "camera-gw"})
-        if (use.count(relay)) state.counters[std::string(relay) + "/bare"] = use.at(relay).pct / g_bare_relay_pct;
+    for (const auto& [relay, readers] : kRelayReaders)
+      if (use.count(relay) && g_bare_relay_pct[readers] > 0)
+        state.counters[relay + "/bare"] = use.at(relay).pct / g_bare_relay_pct[readers];
   }
 }
 
@@ -131,6 +145,6 @@ void BM_LevitatingMagFloor(benchmark::State& s) { levitating_stack(s, "magfloor-
 
 }  // namespace
 
-BENCHMARK(BM_BareFastDdsRelay)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_BareFastDdsRelay)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_LevitatingPrototype)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_LevitatingMagFloor)->Iterations(1)->Unit(benchmark::kSecond);
