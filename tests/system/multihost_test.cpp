@@ -179,8 +179,11 @@ class MultiHost : public ::testing::Test {
   void expect_each_section_on_its_own_host() {
     for (const auto& s : installation_.stator().sections()) {
       const auto pids = bed_->pids(s.host());
-      const int amplifier = process("amplifier/" + std::to_string(s.id())).pid();
-      EXPECT_NE(std::find(pids.begin(), pids.end(), amplifier), pids.end()) << "amplifier/" << s.id();
+      Process& amplifier = process("amplifier/" + std::to_string(s.id()));
+      // If it is not there, whether it still runs and what it said (seen once: rack0 empty just after start).
+      EXPECT_NE(std::find(pids.begin(), pids.end(), amplifier.pid()), pids.end())
+          << "amplifier/" << s.id() << " (pid " << amplifier.pid() << (amplifier.running() ? ", running" : ", exited")
+          << ") is not in " << s.host() << "'s namespace; its output:\n" << amplifier.output();
       EXPECT_EQ(pids.size(), 1u) << s.host() << " runs only its amplifier";
     }
   }
