@@ -4,8 +4,8 @@
 // probe's relay in ping mode (read mf/pose at 1 kHz, write mf/coil_targets) with the services' QoS profiles,
 // stream port and real-time policy, and nothing of a service, writing to one reader and to two; each relay service
 // (pose-fusion, planner, camera-gw) is shown against the bare relay with as many readers as its stream has in the
-// stack, since every reader on shared memory costs the writer a push and a wake-up. CPU is the scheduler's own run time of every thread (/proc/PID/task/*/schedstat), in
-// percent of one core. Each stack runs on a DDS domain and sensor port of its own.
+// stack, since every reader on shared memory costs the writer a push and a wake-up. CPU is the scheduler's own run
+// time of every thread (/proc/PID/task/*/schedstat), in percent of one core. Each stack runs on a DDS domain and sensor port of its own.
 #include <benchmark/benchmark.h>
 #include <signal.h>
 
@@ -74,7 +74,8 @@ void BM_BareFastDdsRelay(benchmark::State& state) {
   for (auto _ : state) {
     mf::testing::clean_dds_shared_memory();
     std::vector<std::unique_ptr<Process>> sinks;
-    for (int i = 0; i < readers; ++i) sinks.push_back(std::make_unique<Process>(std::vector<std::string>{probe, "sink", domain, secs, "3"}));
+    for (int i = 0; i < readers; ++i)
+      sinks.push_back(std::make_unique<Process>(std::vector<std::string>{probe, "sink", domain, secs, "3"}));
     Process relay({probe, "relay", domain, "ping"});
     for (auto& sink : sinks) sink->wait_for_output("ready", 20s);
     relay.wait_for_output("ready", 20s);
@@ -134,9 +135,11 @@ void levitating_stack(benchmark::State& state, const std::string& installation, 
     state.counters["total"] = total;
     state.counters["realtime"] = realtime;
     state.counters["held"] = held ? 1 : 0;
-    for (const auto& [relay, readers] : kRelayReaders)
-      if (use.count(relay) && g_bare_relay_pct[readers] > 0)
-        state.counters[relay + "/bare"] = use.at(relay).pct / g_bare_relay_pct[readers];
+    for (const auto& [relay, readers] : kRelayReaders) {
+      const auto bare = g_bare_relay_pct.find(readers);
+      if (use.count(relay) && bare != g_bare_relay_pct.end() && bare->second > 0)
+        state.counters[relay + "/bare"] = use.at(relay).pct / bare->second;
+    }
   }
 }
 

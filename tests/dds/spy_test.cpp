@@ -24,8 +24,10 @@ using nlohmann::json;
 
 std::string domain_arg() { return std::to_string(test_domain_id()); }
 
-Process peer(const std::string& mode, double rate_hz, double seconds) {
-  return Process({test_bin_path("mf-spy-peer"), mode, domain_arg(), std::to_string(rate_hz), std::to_string(seconds)});
+// match_s: how long the peer waits for a reader before its first sample (mf-spy-peer's MATCH_S).
+Process peer(const std::string& mode, double rate_hz, double seconds, double match_s = 1) {
+  return Process({test_bin_path("mf-spy-peer"), mode, domain_arg(), std::to_string(rate_hz), std::to_string(seconds),
+                  std::to_string(match_s)});
 }
 
 std::vector<std::string> spy_args(std::vector<std::string> words) {
@@ -225,7 +227,7 @@ TEST(Recorder, RecordsOneKilohertzForThirtySecondsWithoutDrops) {
   std::filesystem::remove_all(dir);
   Process recorder({bin_path("magfloor-recorder"), "--domain", domain_arg(), "--topics", "mf/pose", "--out", dir.string()});
   ASSERT_TRUE(recorder.wait_for_output("recording", 10s));
-  Process pose({test_bin_path("mf-spy-peer"), "pose", domain_arg(), "1000", "30", "20"});
+  Process pose = peer("pose", 1000, 30, 20);
   ASSERT_TRUE(pose.wait_for_output("ready", 30s));
   ASSERT_NE(pose.output().find("a reader matched"), std::string::npos)
       << "the recorder's reader did not match the writer within 20 s: " << pose.output();
