@@ -3,6 +3,7 @@
 #include "common/dds/reply_cache.hpp"
 
 #include "common/realtime/core_keep_awake.hpp"
+#include "common/realtime/memory_monitor_placement.hpp"
 #include "common/realtime/shared_memory_prefault.hpp"
 #include "common/realtime/thread_policy.hpp"
 
@@ -13,6 +14,7 @@
 
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 #include <thread>
 
@@ -105,6 +107,8 @@ struct Runtime::Impl {
   mf::realtime::SharedMemoryPrefault shm_prefault;
   mf::realtime::CoreKeepAwake keep_awake;
   int64_t next_keep_awake_ns = 0;
+  int64_t next_monitor_placement_ns = 0;
+  bool monitor_refusal_logged = false;
   int64_t next_prefault_ns = 0;
   bool prefault_logged = false;
 };
@@ -146,6 +150,21 @@ void keep_cores_awake(Runtime::Impl& impl) {
   if (!mf::realtime::CoreKeepAwake::enabled_by_environment() || !policy.realtime_permitted()) return;
   for (int cpu : impl.keep_awake.poll(policy.realtime_cpus()))
     spdlog::info("keeping CPU {} from halting: a SCHED_IDLE spinner takes its idle time (MAGFLOOR_KEEP_AWAKE=off stops it)", cpu);
+}
+
+// Every 10 s, once the threads are placed: the kernel's memory monitors onto the real-time cores
+// (common/realtime/memory_monitor_placement.hpp), a kdamond that restarted included. MAGFLOOR_MEMORY_MONITORS=leave
+// leaves them where the host put them.
+void place_memory_monitors(Runtime::Impl& impl) {
+  const int64_t now = mf::dds::monotonic_ns();
+  if (now < impl.next_monitor_placement_ns || !impl.table_logged) return;
+  impl.next_monitor_placement_ns = now + 10'000'000'000;
+  auto& policy = mf::realtime::ThreadPolicy::instance();
+  const char* env = std::getenv("MAGFLOOR_MEMORY_MONITORS");
+  if ((env && std::string(env) == "leave") || !policy.realtime_permitted()) return;
+  const auto placed = mf::realtime::keep_memory_monitors_on(policy.realtime_cpus());
+  if (placed.moved || (placed.refused && !impl.monitor_refusal_logged)) spdlog::info("{}", placed.text);
+  impl.monitor_refusal_logged = impl.monitor_refusal_logged || placed.refused;
 }
 
 // Once a second, on the command thread: every loop's lateness (since start and over the last second).
@@ -362,6 +381,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
       report_loops(impl, self->instance_);
       prefault_shared_memory(impl);
       keep_cores_awake(impl);
+      place_memory_monitors(impl);
       self->participant().check_deadlines(mf::dds::monotonic_ns());
       if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(kDeadlineCheckMs))) continue;
       while (impl.command_reader->take(cmd)) {

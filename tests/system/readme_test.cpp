@@ -9,11 +9,13 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -122,6 +124,18 @@ bool has_line(const std::string& output, const std::string& key) {
   return std::regex_search(output, std::regex(key, std::regex::multiline));
 }
 
+// The stack's warnings and errors (its safety events, pose gaps, deadline misses), the last `keep` of them: what a
+// failure after a shut-off needs to be read, since every later command only says it was refused.
+std::string warnings_and_errors(const std::string& log, size_t keep = 40) {
+  std::vector<std::string> lines;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (line.find(" warning ") != std::string::npos || line.find(" error ") != std::string::npos) lines.push_back(line);
+  std::string out;
+  for (size_t i = lines.size() > keep ? lines.size() - keep : 0; i < lines.size(); ++i) out += lines[i] + "\n";
+  return out.empty() ? "(none)\n" : out;
+}
+
 class ReadmeTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -204,6 +218,7 @@ TEST_F(ReadmeTest, EveryFencedCommandRunsAsPrinted) {
       << up.output();
   ASSERT_TRUE(wait_idle(60s)) << "the stack did not levitate: " << up.output();
 
+  bool stack_log_shown = false;
   for (const auto& e : examples) {
     const auto it = expectations().find(e.command);
     if (it == expectations().end()) continue;
@@ -214,6 +229,11 @@ TEST_F(ReadmeTest, EveryFencedCommandRunsAsPrinted) {
                                            << x.key << "/:\n" << o.output;
     if (x.run == RunAs::kMotion) {
       EXPECT_TRUE(wait_idle(60s)) << e.file << ":" << e.line << ": `" << e.command << "` left the mover moving or down";
+    }
+    if (HasFailure() && !stack_log_shown) {
+      stack_log_shown = true;
+      std::printf("the stack's warnings and errors up to %s:%d:\n%s", e.file.c_str(), e.line,
+                  warnings_and_errors(up.output()).c_str());
     }
   }
   // The files the examples write landed where the operator stood.
