@@ -200,7 +200,10 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   qos.wire_protocol().builtin.typelookup_config.use_client = true;
   fdds::DomainParticipantListener* listener = options.listener;
   if (!listener && !options.tool) listener = (peer_log_ = std::make_unique<PeerLog>(name_)).get();
+  const std::vector<pid_t> before = mf::realtime::own_thread_ids();
   participant_ = factory->create_participant(options.domain_id, qos, listener, fdds::StatusMask::none());
+  const std::vector<pid_t> after = mf::realtime::own_thread_ids();
+  std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(transport_threads_));
   if (!participant_)
     throw DdsError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +
                    " with profile '" + options.profile + "'");
@@ -332,6 +335,8 @@ void Participant::check_deadlines(int64_t now_ns) {
   std::lock_guard lock(watched_mutex_);
   for (DeadlineWatched* r : watched_) r->check_deadline(now_ns);
 }
+
+std::vector<pid_t> Participant::transport_threads() const { return transport_threads_; }
 
 std::vector<pid_t> Participant::stream_threads() const {
   std::lock_guard lock(stream_mutex_);

@@ -98,6 +98,10 @@ class Participant {
   // The threads Fast DDS made to receive on the stream port (empty until the first stream reader, or when none
   // could be opened): the real-time policy's feed threads.
   std::vector<pid_t> stream_threads() const;
+  // The threads Fast DDS made with the participant: its event thread (timers, announcements, heartbeats), the
+  // receive threads of its discovery and default ports, the shared-memory watchdog: the real-time policy's
+  // transport threads.
+  std::vector<pid_t> transport_threads() const;
   bool has_shared_memory() const { return shared_memory_; }
 
   // The readers with a stream deadline (Reader registers itself); check_deadlines() counts their misses up to now
@@ -131,6 +135,7 @@ class Participant {
   eprosima::fastrtps::rtps::LocatorList_t stream_locators_;  // empty until opened
   bool stream_port_failed_ = false;                           // none could be opened: the default locators
   std::vector<pid_t> stream_threads_;
+  std::vector<pid_t> transport_threads_;  // made while the participant was created
   std::mutex watched_mutex_;
   std::vector<DeadlineWatched*> watched_;
 };

@@ -96,6 +96,7 @@ const char* thread_class_name(ThreadClass c) {
   switch (c) {
     case ThreadClass::kLoop: return "loop";
     case ThreadClass::kFeed: return "feed";
+    case ThreadClass::kTransport: return "transport";
     case ThreadClass::kHelper: return "helper";
     case ThreadClass::kKeepAwake: return "keep-awake";
   }
@@ -155,6 +156,9 @@ ThreadPolicy::ThreadPolicy() : all_cpus_(online_cpus()) {
       if (std::find(all_cpus_.begin(), all_cpus_.end(), c) != all_cpus_.end()) realtime_cpus_.push_back(c);
   }
   if (realtime_cpus_.empty()) realtime_cpus_.push_back(all_cpus_.back());
+  for (int c : all_cpus_)
+    if (std::find(realtime_cpus_.begin(), realtime_cpus_.end(), c) == realtime_cpus_.end()) other_cpus_.push_back(c);
+  if (other_cpus_.empty()) other_cpus_ = all_cpus_;
 }
 
 bool ThreadPolicy::realtime_permitted() const {
@@ -166,10 +170,11 @@ bool ThreadPolicy::realtime_permitted() const {
 Placement ThreadPolicy::apply(pid_t tid, ThreadClass thread_class) {
   Placement p;
   p.thread_class = thread_class;
-  const bool wants_realtime = thread_class == ThreadClass::kLoop || thread_class == ThreadClass::kFeed;
+  const bool transport = thread_class == ThreadClass::kTransport;
+  const bool wants_realtime = thread_class == ThreadClass::kLoop || thread_class == ThreadClass::kFeed || transport;
   if (wants_realtime) {
     sched_param param{};
-    param.sched_priority = kRealtimePriority;
+    param.sched_priority = transport ? kTransportPriority : kRealtimePriority;
     if (realtime_disabled_by_environment()) {
       p.note = "MAGFLOOR_REALTIME=off";
     } else if (sched_setscheduler(tid, SCHED_FIFO, &param) == 0) {
@@ -186,8 +191,9 @@ Placement ThreadPolicy::apply(pid_t tid, ThreadClass thread_class) {
     else
       p.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
   }
-  // Real-time threads on the real-time cores; helpers anywhere (a thread inherits its creator's affinity).
-  const std::vector<int>& cpus = p.realtime ? realtime_cpus_ : all_cpus_;
+  // Loops and feeds on the real-time cores, transport threads off them, helpers anywhere (a thread inherits its
+  // creator's affinity).
+  const std::vector<int>& cpus = transport ? other_cpus_ : p.realtime ? realtime_cpus_ : all_cpus_;
   if (!set_affinity(tid, cpus)) p.note += (p.note.empty() ? "" : "; ") + std::string("affinity refused");
   p.cpus = cpu_list_text(affinity_of(tid));
   return p;

@@ -4,7 +4,15 @@
 //   loop   - a control loop: the fieldbus cycle, the controller's cycle, the plant, a gateway's socket loop.
 //   feed   - a receive thread that hands a loop its samples: Fast DDS's thread on the process's stream port
 //            (common/dds/participant.hpp).
-//   helper - everything else: commands, discovery, DDS's other threads, logging, file I/O, the ILC's FFT. Normal
+//   transport - the threads Fast DDS makes with a participant (common/dds/participant.hpp): its event thread and the
+//            receive threads of its discovery and default ports. They take locks the loops take too, and a holder
+//            preempted by a busy normal thread kept a loop waiting (traced: when a tool joined, pose-fusion's thread
+//            answering it held what the fusion loop needed and waited 4.9 ms for its core among a dozen normal
+//            threads; the pose stopped 5.2 ms). SCHED_FIFO kTransportPriority, the lowest, on the cores the loops do
+//            not use: nothing normal preempts a holder, and a loop never waits behind one on its own core.
+//            Prototype, `ctl` joining and leaving 25 times: 14 pose-gap warnings (worst 6 cycles) at normal
+//            scheduling, 0 with these at SCHED_FIFO 1.
+//   helper - everything else: commands, logging, file I/O, the ILC's FFT, threads DDS makes later. Normal
 //            scheduling on any core, so that nothing that can take long ever holds a real-time core.
 // Loops and feeds run SCHED_FIFO at one priority, kRealtimePriority, on the real-time cores: each runs its short
 // cycle to its end, in the order they were woken. A higher priority for the woken thread would preempt its waker
@@ -26,11 +34,12 @@ namespace mf::realtime {
 
 // kKeepAwake: the SCHED_IDLE spinner that keeps a real-time core from halting (core_keep_awake.hpp), not placed
 // by the policy but known to it, so that settle_unplaced() leaves it alone.
-enum class ThreadClass { kLoop, kFeed, kHelper, kKeepAwake };
+enum class ThreadClass { kLoop, kFeed, kTransport, kHelper, kKeepAwake };
 
-const char* thread_class_name(ThreadClass c);  // "loop", "feed", "helper", "keep-awake"
+const char* thread_class_name(ThreadClass c);  // "loop", "feed", "transport", "helper", "keep-awake"
 
 inline constexpr int kRealtimePriority = 80;
+inline constexpr int kTransportPriority = 1;
 // Helpers stay at normal scheduling, but at this nice value where permitted: Fast DDS's discovery and event threads
 // hold locks that the loops take too (a writer's mutex while a new reader is matched), and at nice 0 a busy process
 // beside them could preempt such a holder for tens of ms while the loop waits (seen: a spy joining during a build
@@ -80,6 +89,8 @@ class ThreadPolicy {
 
   const std::vector<int>& realtime_cpus() const { return realtime_cpus_; }
   const std::vector<int>& all_cpus() const { return all_cpus_; }
+  // The cores the loops do not use (every core, when they use all): the transport threads'.
+  const std::vector<int>& other_cpus() const { return other_cpus_; }
   bool realtime_permitted() const;
 
   // Every thread of the process with its class (helper unless placed), policy, priority and CPUs as the kernel has
@@ -99,6 +110,7 @@ class ThreadPolicy {
   std::vector<Known> known_;
   std::vector<int> realtime_cpus_;
   std::vector<int> all_cpus_;
+  std::vector<int> other_cpus_;
   std::string memory_;
 };
 

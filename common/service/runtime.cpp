@@ -250,13 +250,18 @@ void Runtime::on_command(std::function<CommandResult(const mf::msg::Command&)> h
 
 void Runtime::set_state(Lifecycle state, const std::string& detail) {
   if (state == Lifecycle::kActive && !threads_placed_) {
-    // Everything is made by now: the stream port's receive thread feeds the loops; every other thread DDS made is
-    // a helper (thread_policy.hpp). The loops place themselves as they start.
+    // Everything is made by now: the stream port's receive thread feeds the loops, the threads DDS made with the
+    // participant are its transport, every other thread is a helper (thread_policy.hpp). The loops place themselves
+    // as they start.
     threads_placed_ = true;
     auto& policy = mf::realtime::ThreadPolicy::instance();
     for (const pid_t tid : participant_->stream_threads())
       spdlog::info("stream receive thread {}: {}", tid,
                    policy.place(tid, "dds-stream", mf::realtime::ThreadClass::kFeed).text());
+    const auto transport = participant_->transport_threads();
+    std::string placed;
+    for (const pid_t tid : transport) placed = policy.place(tid, "dds-transport", mf::realtime::ThreadClass::kTransport).text();
+    if (!transport.empty()) spdlog::info("{} DDS transport threads: {}", transport.size(), placed);
     policy.settle_unplaced();
     spdlog::info("{}", policy.lock_memory());
     impl_->table_due_ns = mf::dds::monotonic_ns() + 1'000'000'000;  // the loops have entered by then

@@ -4,6 +4,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -57,6 +58,33 @@ TEST(ThreadPolicy, LoopsRunRealTimeOnTheRealTimeCoresAndHelpersAnywhereAtNormalP
     EXPECT_NE(helper.text().find("normal scheduling, nice -10"), std::string::npos) << helper.text();
   }
   EXPECT_EQ(helper.cpus, cpu_list_text(policy.all_cpus()));
+}
+
+// DDS's own threads: the lowest real-time priority, off the loops' cores, so that no normal thread preempts one
+// holding a lock a loop waits for, and no loop waits behind one on its own core.
+TEST(ThreadPolicy, TransportThreadsRunAtTheLowestRealTimePriorityOffTheLoopsCores) {
+  auto& policy = ThreadPolicy::instance();
+  Placement transport;
+  int transport_policy = -1;
+  std::thread([&] {
+    transport = policy.place(tid(), "test-transport", ThreadClass::kTransport);
+    transport_policy = sched_getscheduler(tid());
+  }).join();
+  EXPECT_EQ(transport.cpus, cpu_list_text(policy.other_cpus()));
+  if (policy.all_cpus().size() > policy.realtime_cpus().size()) {
+    for (int c : policy.realtime_cpus())
+      EXPECT_EQ(std::count(policy.other_cpus().begin(), policy.other_cpus().end(), c), 0) << "CPU " << c;
+  }
+  if (policy.realtime_permitted()) {
+    EXPECT_TRUE(transport.realtime) << transport.note;
+    EXPECT_EQ(transport.priority, kTransportPriority);
+    EXPECT_LT(kTransportPriority, kRealtimePriority);
+    EXPECT_EQ(transport_policy, SCHED_FIFO);
+    EXPECT_EQ(transport.text().rfind("transport, SCHED_FIFO 1 on CPU ", 0), 0u) << transport.text();
+  } else {
+    EXPECT_FALSE(transport.realtime);
+    EXPECT_EQ(transport_policy, SCHED_OTHER);
+  }
 }
 
 TEST(ThreadPolicy, SettlesThreadsNobodyPlacedAsHelpersAndListsThemAll) {
