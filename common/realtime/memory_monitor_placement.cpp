@@ -32,16 +32,6 @@ bool read_status(const std::string& path, std::string& name, pid_t& parent) {
   return have_name && have_parent;
 }
 
-std::vector<int> affinity_of(pid_t pid) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(pid, sizeof(set), &set) != 0) return cpus;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
-}
-
 }  // namespace
 
 std::vector<MemoryMonitor> find_memory_monitors(const std::string& proc_root) {

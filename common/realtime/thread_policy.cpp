@@ -51,6 +51,16 @@ std::vector<pid_t> own_thread_ids() {
   return ids;
 }
 
+std::vector<int> affinity_of(pid_t tid) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(tid, sizeof(set), &set) == 0)
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  return cpus;
+}
+
 namespace {
 
 std::string thread_name(pid_t tid) {
@@ -65,16 +75,6 @@ bool set_affinity(pid_t tid, const std::vector<int>& cpus) {
   CPU_ZERO(&set);
   for (int c : cpus) CPU_SET(c, &set);
   return sched_setaffinity(tid, sizeof(set), &set) == 0;
-}
-
-std::vector<int> affinity_of(pid_t tid) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(tid, sizeof(set), &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
 }
 
 std::string scheduling_of(pid_t tid) {

@@ -60,6 +60,8 @@ struct Placement {
 
 // This process's threads (/proc/self/task), sorted.
 std::vector<pid_t> own_thread_ids();
+// The CPUs thread or process `tid` may run on, sorted; empty if it is gone.
+std::vector<int> affinity_of(pid_t tid);
 
 // The CPUs a list such as "1", "2-3" or "0,2-3" names; empty if the text is not such a list.
 std::vector<int> parse_cpu_list(const std::string& text);

@@ -1,4 +1,5 @@
 #include "common/realtime/memory_monitor_placement.hpp"
+#include "common/realtime/thread_policy.hpp"
 
 #include <sched.h>
 #include <signal.h>
@@ -34,16 +35,6 @@ class FakeProc {
  private:
   fs::path root_;
 };
-
-std::vector<int> cpus_of(pid_t pid) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(pid, sizeof(set), &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
-}
 
 TEST(MemoryMonitorPlacement, FindsOnlyKernelThreadsNamedKdamond) {
   FakeProc proc;
@@ -82,11 +73,11 @@ TEST(MemoryMonitorPlacement, MovesAMonitorOnceAndSaysWhatItCouldNotMove) {
   }
   FakeProc proc;
   proc.add(child, "kdamond.0", 2);
-  const int cpu = cpus_of(0).back();
+  const int cpu = affinity_of(0).back();
   const auto first = keep_memory_monitors_on({cpu}, proc.root());
   EXPECT_EQ(first.found, 1);
   EXPECT_EQ(first.moved, 1) << first.text;
-  EXPECT_EQ(cpus_of(child), std::vector<int>{cpu});
+  EXPECT_EQ(affinity_of(child), std::vector<int>{cpu});
   EXPECT_NE(first.text.find("on CPU " + std::to_string(cpu)), std::string::npos) << first.text;
   const auto again = keep_memory_monitors_on({cpu}, proc.root());
   EXPECT_EQ(again.moved, 0) << "already there: " << again.text;
