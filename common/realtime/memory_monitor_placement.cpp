@@ -1,7 +1,6 @@
 #include "common/realtime/memory_monitor_placement.hpp"
 
 #include <dirent.h>
-#include <sched.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -58,13 +57,10 @@ MonitorPlacement keep_memory_monitors_on(const std::vector<int>& cpus, const std
     out.text = monitors.empty() ? "memory monitors: no kdamond runs" : "memory monitors: left where they are";
     return out;
   }
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  for (int c : cpus) CPU_SET(c, &set);
   std::string refused;
   for (const auto& m : monitors) {
     if (affinity_of(m.pid) == cpus) continue;
-    if (sched_setaffinity(m.pid, sizeof(set), &set) == 0) {
+    if (set_affinity(m.pid, cpus)) {
       ++out.moved;
     } else {
       ++out.refused;

@@ -27,17 +27,6 @@ bool realtime_disabled_by_environment() {
   return env && std::string(env) == "off";
 }
 
-std::vector<int> online_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(0, sizeof(set), &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  if (cpus.empty()) cpus.push_back(0);
-  return cpus;
-}
-
 }  // namespace
 
 std::vector<pid_t> own_thread_ids() {
@@ -49,6 +38,13 @@ std::vector<pid_t> own_thread_ids() {
   }
   std::sort(ids.begin(), ids.end());
   return ids;
+}
+
+bool set_affinity(pid_t tid, const std::vector<int>& cpus) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cpus) CPU_SET(c, &set);
+  return sched_setaffinity(tid, sizeof(set), &set) == 0;
 }
 
 std::vector<int> affinity_of(pid_t tid) {
@@ -68,13 +64,6 @@ std::string thread_name(pid_t tid) {
   std::string name;
   std::getline(in, name);
   return name;
-}
-
-bool set_affinity(pid_t tid, const std::vector<int>& cpus) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  for (int c : cpus) CPU_SET(c, &set);
-  return sched_setaffinity(tid, sizeof(set), &set) == 0;
 }
 
 std::string scheduling_of(pid_t tid) {
@@ -150,7 +139,8 @@ ThreadPolicy& ThreadPolicy::instance() {
   return policy;
 }
 
-ThreadPolicy::ThreadPolicy() : all_cpus_(online_cpus()) {
+ThreadPolicy::ThreadPolicy() : all_cpus_(affinity_of(0)) {
+  if (all_cpus_.empty()) all_cpus_.push_back(0);
   if (const char* env = std::getenv("MAGFLOOR_RT_CPUS"); env && *env) {
     for (int c : parse_cpu_list(env))
       if (std::find(all_cpus_.begin(), all_cpus_.end(), c) != all_cpus_.end()) realtime_cpus_.push_back(c);

@@ -40,8 +40,8 @@ const char* thread_class_name(ThreadClass c);  // "loop", "feed", "transport", "
 
 inline constexpr int kRealtimePriority = 80;
 inline constexpr int kTransportPriority = 1;
-// Helpers stay at normal scheduling, but at this nice value where permitted: Fast DDS's discovery and event threads
-// hold locks that the loops take too (a writer's mutex while a new reader is matched), and at nice 0 a busy process
+// Helpers stay at normal scheduling, but at this nice value where permitted: a thread Fast DDS makes after the
+// participant, or a command that writes, can hold a lock the loops take too, and at nice 0 a busy process
 // beside them could preempt such a holder for tens of ms while the loop waits (seen: a spy joining during a build
 // beside the soak, the targets stopped for 25 ms, the section failed safe). At -10 the scheduler gives a holder
 // about nine tenths of a core against a nice-0 process, so it is through within a slice.
@@ -62,6 +62,8 @@ struct Placement {
 std::vector<pid_t> own_thread_ids();
 // The CPUs thread or process `tid` may run on, sorted; empty if it is gone.
 std::vector<int> affinity_of(pid_t tid);
+// Lets `tid` run on `cpus` only; false (errno set) if the kernel refuses.
+bool set_affinity(pid_t tid, const std::vector<int>& cpus);
 
 // The CPUs a list such as "1", "2-3" or "0,2-3" names; empty if the text is not such a list.
 std::vector<int> parse_cpu_list(const std::string& text);

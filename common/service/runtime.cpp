@@ -12,12 +12,14 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
 
+#include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -258,10 +260,14 @@ void Runtime::set_state(Lifecycle state, const std::string& detail) {
     for (const pid_t tid : participant_->stream_threads())
       spdlog::info("stream receive thread {}: {}", tid,
                    policy.place(tid, "dds-stream", mf::realtime::ThreadClass::kFeed).text());
+    // One line for the lot, each different placement once (a refusal shows beside the rest).
     const auto transport = participant_->transport_threads();
-    std::string placed;
-    for (const pid_t tid : transport) placed = policy.place(tid, "dds-transport", mf::realtime::ThreadClass::kTransport).text();
-    if (!transport.empty()) spdlog::info("{} DDS transport threads: {}", transport.size(), placed);
+    std::vector<std::string> placed;
+    for (const pid_t tid : transport) {
+      const std::string text = policy.place(tid, "dds-transport", mf::realtime::ThreadClass::kTransport).text();
+      if (std::find(placed.begin(), placed.end(), text) == placed.end()) placed.push_back(text);
+    }
+    if (!transport.empty()) spdlog::info("{} DDS transport threads: {}", transport.size(), fmt::join(placed, "; "));
     policy.settle_unplaced();
     spdlog::info("{}", policy.lock_memory());
     impl_->table_due_ns = mf::dds::monotonic_ns() + 1'000'000'000;  // the loops have entered by then
