@@ -102,7 +102,7 @@ std::string SoakReport::to_text() const {
                      l.loop, l.cycles, l.overruns, l.lateness_p50_us, l.lateness_p99_us, l.lateness_max_us,
                      clock_text(l.lateness_max_at_ns), l.longest_input_gap_ms, clock_text(l.longest_input_gap_at_ns));
   if (host.wakeups > 0)
-    t += fmt::format("the host itself: a witness thread ({}, beside no loop) woke at most {:.1f} ms late (at {}), {} "
+    t += fmt::format("the host itself: a witness thread ({}) woke at most {:.1f} ms late (at {}), {} "
                      "times 5 ms or more in {} wake-ups; a loop stall at that instant is the host's, not the stack's\n",
                      host.witness, host.max_late_ms, clock_text(host.max_late_at_ns), host.late_over_5ms, host.wakeups);
   std::vector<SoakStall> longest;

@@ -5,6 +5,7 @@
 #include <sched.h>
 #include <sys/file.h>
 #include <sys/syscall.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,7 +18,25 @@
 namespace mf::realtime {
 namespace {
 
-void spin(int cpu, const std::atomic<bool>& stop) {
+int64_t clock_ns(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+int64_t monotonic_ns() { return clock_ns(CLOCK_MONOTONIC); }
+int64_t thread_cpu_ns() { return clock_ns(CLOCK_THREAD_CPUTIME_ID); }
+
+// Not runnable for one period of the kernel's fair server, so that it has nothing to run ahead of the loops;
+// wakes every 10 ms to notice a stop.
+void step_aside(const std::atomic<bool>& stop) {
+  const int64_t until = monotonic_ns() + SpinShare::kStepAsideNs;
+  while (!stop.load(std::memory_order_relaxed) && monotonic_ns() < until) {
+    timespec t{0, 10'000'000};
+    nanosleep(&t, nullptr);
+  }
+}
+
+void spin(int cpu, const std::atomic<bool>& stop, std::atomic<uint64_t>& steps_aside) {
   pthread_setname_np(pthread_self(), "mf-keepawake");
   // Known to the policy first, then placed: a settle_unplaced() before this made it a helper, which the lines
   // below undo; one after leaves it alone. Placed first and known after, a settle in between would leave a
@@ -36,11 +55,27 @@ void spin(int cpu, const std::atomic<bool>& stop) {
   // Plain work, no pause instruction: a hypervisor may take a run of pauses for a vCPU spinning on a lock and
   // deschedule it (pause-loop exiting), the very stall this is here to prevent.
   volatile uint64_t spins = 0;
-  while (!stop.load(std::memory_order_relaxed))
+  SpinShare share(monotonic_ns(), thread_cpu_ns());
+  while (!stop.load(std::memory_order_relaxed)) {
     for (int i = 0; i < 1024; ++i) spins = spins + 1;
+    if (share.update(monotonic_ns(), thread_cpu_ns()) != SpinShare::Verdict::kStepAside) continue;
+    steps_aside.fetch_add(1, std::memory_order_relaxed);
+    step_aside(stop);
+    share.restart(monotonic_ns(), thread_cpu_ns());  // its own sleep is no starvation
+  }
 }
 
 }  // namespace
+
+SpinShare::Verdict SpinShare::update(int64_t now_ns, int64_t cpu_ns) {
+  const int64_t wall = now_ns - window_start_ns_;
+  if (wall < kWindowNs) return Verdict::kSpin;
+  const bool starved = static_cast<double>(cpu_ns - window_cpu_ns_) < kMinShare * static_cast<double>(wall);
+  restart(now_ns, cpu_ns);
+  if (!starved) return Verdict::kSpin;
+  ++steps_aside_;
+  return Verdict::kStepAside;
+}
 
 bool CoreKeepAwake::enabled_by_environment() {
   const char* v = std::getenv("MAGFLOOR_KEEP_AWAKE");
@@ -65,7 +100,7 @@ std::vector<int> CoreKeepAwake::poll(const std::vector<int>& cpus) {
     auto s = std::make_unique<Spinner>();
     s->cpu = cpu;
     s->lock_fd = fd;
-    s->thread = std::thread(spin, cpu, std::cref(s->stop));
+    s->thread = std::thread(spin, cpu, std::cref(s->stop), std::ref(s->steps_aside));
     spinners_.push_back(std::move(s));
     taken.push_back(cpu);
   }
@@ -76,6 +111,12 @@ std::vector<int> CoreKeepAwake::held() const {
   std::vector<int> out;
   for (const auto& s : spinners_) out.push_back(s->cpu);
   return out;
+}
+
+uint64_t CoreKeepAwake::steps_aside() const {
+  uint64_t n = 0;
+  for (const auto& s : spinners_) n += s->steps_aside.load(std::memory_order_relaxed);
+  return n;
 }
 
 CoreKeepAwake::~CoreKeepAwake() {

@@ -10,12 +10,44 @@
 // One spinner per core per host: whichever process holds the core's lock file (flock on /dev/shm) runs it, and
 // when that process goes another takes over at its next poll(). MAGFLOOR_KEEP_AWAKE=off turns it off.
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace mf::realtime {
+
+// When the spinner steps aside. The kernel's fair server (Linux 6.12 on) runs the normal and idle threads of a core
+// for 50 ms, ahead of every real-time thread, once they have been starved for most of a second: a spinner always
+// runnable on a core whose loops hold it 95 % of a second would buy each of those seconds a 50 ms stall of every
+// loop there (traced: 51-53 ms of mf-keepawake on the real-time core once a second, the MagFloor on one core). So
+// the spinner watches its own share of the core, and when the threads above it have left it less than the server's
+// own share (50 ms a second) over half a second, it sleeps one server period: the core is then busy anyway, and
+// nothing is left for the server to boost. Not sooner: asleep, it lets the core halt, and a halted vCPU here was
+// once woken 83 ms late.
+class SpinShare {
+ public:
+  static constexpr int64_t kWindowNs = 500'000'000;
+  static constexpr double kMinShare = 0.05;
+  static constexpr int64_t kStepAsideNs = 1'000'000'000;  // the fair server's period
+  enum class Verdict { kSpin, kStepAside };
+
+  SpinShare(int64_t now_ns, int64_t cpu_ns) : window_start_ns_(now_ns), window_cpu_ns_(cpu_ns) {}
+  // After each run of spins: the monotonic clock and the spinner's own CPU time.
+  Verdict update(int64_t now_ns, int64_t cpu_ns);
+  // A new window from here: after the spinner has stepped aside.
+  void restart(int64_t now_ns, int64_t cpu_ns) {
+    window_start_ns_ = now_ns;
+    window_cpu_ns_ = cpu_ns;
+  }
+  uint64_t steps_aside() const { return steps_aside_; }
+
+ private:
+  int64_t window_start_ns_;
+  int64_t window_cpu_ns_;
+  uint64_t steps_aside_ = 0;
+};
 
 class CoreKeepAwake {
  public:
@@ -30,6 +62,9 @@ class CoreKeepAwake {
   std::vector<int> poll(const std::vector<int>& cpus);
   // The cores whose spinners this object runs.
   std::vector<int> held() const;
+  // How often its spinners have stepped aside (SpinShare) since they started: each time, other threads (the
+  // loops, or normal ones) had held a core 95 % of half a second.
+  uint64_t steps_aside() const;
   // False when MAGFLOOR_KEEP_AWAKE is "off".
   static bool enabled_by_environment();
   // The lock file of `cpu` (under MAGFLOOR_KEEP_AWAKE_DIR, else /dev/shm).
@@ -40,6 +75,7 @@ class CoreKeepAwake {
     int cpu = -1;
     int lock_fd = -1;
     std::atomic<bool> stop{false};
+    std::atomic<uint64_t> steps_aside{0};
     std::thread thread;
   };
   std::vector<std::unique_ptr<Spinner>> spinners_;

@@ -12,12 +12,16 @@
 namespace mf::realtime {
 namespace {
 
-// The first CPU that carries no loop; the real-time one if the host has no other.
+bool carries_loops(int cpu) {
+  const auto& rt = ThreadPolicy::instance().realtime_cpus();
+  return std::find(rt.begin(), rt.end(), cpu) != rt.end();
+}
+
+// The first CPU that carries no loop; the first CPU if every one does (the witness is above the loops there).
 int quiet_cpu() {
   const auto& policy = ThreadPolicy::instance();
   for (const int c : policy.all_cpus())
-    if (std::find(policy.realtime_cpus().begin(), policy.realtime_cpus().end(), c) == policy.realtime_cpus().end())
-      return c;
+    if (!carries_loops(c)) return c;
   return policy.all_cpus().empty() ? 0 : policy.all_cpus().front();
 }
 
@@ -42,7 +46,8 @@ void HostStallProbe::run() {
   p.sched_priority = kPriority;
   const bool fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
   placement_ = std::string(fifo ? "SCHED_FIFO " + std::to_string(kPriority) : "normal scheduling (no real-time permission)") +
-               (pinned ? " on CPU " + std::to_string(cpu) : " on any CPU");
+               (pinned ? " on CPU " + std::to_string(cpu) : " on any CPU") +
+               (pinned && !carries_loops(cpu) ? ", beside no loop" : ", above the loops");
   placed_ = true;
   PeriodicTimer timer(1'000'000);  // the loops' own clock: absolute deadlines, re-anchored after a stall
   while (!stop_.load(std::memory_order_relaxed)) {

@@ -1,8 +1,9 @@
 #pragma once
 // A witness for the host itself: a thread that sleeps 1 ms at a time (clock_nanosleep to an absolute time) on a CPU
-// that carries no loop, at a SCHED_FIFO priority above the loops', and keeps how late it woke. Nothing of MagFloor
-// can delay it there, so when it wakes 24 ms late at the same instant as the loops, the host stopped (a virtual
-// machine's vCPUs paused, a kernel stall), not the stack. magfloor-soak runs one beside the installation it holds.
+// that carries no loop (the first, if every one does), at a SCHED_FIFO priority above the loops', and keeps how
+// late it woke. Nothing of MagFloor can delay it there, so when it wakes 24 ms late at the same instant as the
+// loops, the host stopped (a virtual machine's vCPUs paused, a kernel stall), not the stack. magfloor-soak runs one
+// beside the installation it holds.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -23,7 +24,7 @@ struct HostStallSnapshot {
   int64_t max_late_ns = 0;
   int64_t max_late_at_ns = 0;   // CLOCK_REALTIME of that wake-up; 0: none yet
   uint64_t late_over_5ms = 0;   // wake-ups 5 ms or more late
-  std::string placement;        // "SCHED_FIFO 90 on CPU 0", or why it got less
+  std::string placement;        // "SCHED_FIFO 90 on CPU 0, beside no loop", or why it got less
   std::vector<HostStall> stalls;  // the wake-ups 5 ms or more late, oldest first (the last kKeptStalls)
 };
 

@@ -21,9 +21,10 @@
 // 1000 samples with the feed above the loops, 1100 at one priority).
 // Real-time classes are granted where the process may (root, CAP_SYS_NICE, an rtprio limit; the systemd units and
 // the compose file grant it) and MAGFLOOR_REALTIME is not "off"; otherwise the thread stays at normal scheduling
-// and the table says why. The real-time cores are MAGFLOOR_RT_CPUS ("1", "2-3", "0,2") or else the last online
-// CPU: one core carries the loops and the feeds, whose wake-ups are then cheap (a wake-up on the same core costs a
-// few µs here, one that crosses to an idle core some 40 µs), and the rest of the host keeps the others.
+// and the table says why. The real-time cores are MAGFLOOR_RT_CPUS ("1", "2-3", "0,2"; magfloor-launch sets it for
+// an installation's services from its simulation.realtime_cores, common/launch/realtime_cores.hpp) or else the last
+// online CPU: one core carries the loops and the feeds, whose wake-ups are then cheap (a wake-up on the same core
+// costs a few µs here, one that crosses to an idle core some 40 µs), and the rest of the host keeps the others.
 #include <sys/types.h>
 
 #include <mutex>

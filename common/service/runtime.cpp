@@ -109,6 +109,8 @@ struct Runtime::Impl {
   mf::realtime::SharedMemoryPrefault shm_prefault;
   mf::realtime::CoreKeepAwake keep_awake;
   int64_t next_keep_awake_ns = 0;
+  uint64_t keep_awake_steps_logged = 0;
+  int64_t next_steps_log_ns = 0;
   int64_t next_monitor_placement_ns = 0;
   bool monitor_refusal_logged = false;
   int64_t next_prefault_ns = 0;
@@ -152,6 +154,14 @@ void keep_cores_awake(Runtime::Impl& impl) {
   if (!mf::realtime::CoreKeepAwake::enabled_by_environment() || !policy.realtime_permitted()) return;
   for (int cpu : impl.keep_awake.poll(policy.realtime_cpus()))
     spdlog::info("keeping CPU {} from halting: a SCHED_IDLE spinner takes its idle time (MAGFLOOR_KEEP_AWAKE=off stops it)", cpu);
+  // At most once a minute: a busy normal process beside the loops makes it step aside every other second.
+  if (const uint64_t n = impl.keep_awake.steps_aside(); n > impl.keep_awake_steps_logged && now >= impl.next_steps_log_ns) {
+    spdlog::info("a real-time core was busy 95 % of half a second ({} times so far; its loops, or normal threads "
+                 "beside them): its keep-awake spinner stepped aside for 1 s, leaving the kernel's fair server nothing "
+                 "to run ahead of the loops", n);
+    impl.keep_awake_steps_logged = n;
+    impl.next_steps_log_ns = now + 60'000'000'000;
+  }
 }
 
 // Every 10 s, once the threads are placed: the kernel's memory monitors onto the real-time cores

@@ -19,8 +19,10 @@
 #include "common/config/loader.hpp"
 #include "common/launch/domain_lock.hpp"
 #include "common/launch/launch_plan.hpp"
+#include "common/launch/realtime_cores.hpp"
 #include "common/launch/spawn.hpp"
 #include "common/launch/stale_shm.hpp"
+#include "common/realtime/thread_policy.hpp"
 
 namespace {
 
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
                 cleaned.ports_removed, cleaned.segments_removed);
   // The services die with this process (PR_SET_PDEATHSIG, common/service/runtime.cpp).
   setenv("MAGFLOOR_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
+  const auto cores = mf::launch::local_realtime_cores(inst, mf::realtime::affinity_of(0), std::getenv("MAGFLOOR_RT_CPUS"));
+  setenv("MAGFLOOR_RT_CPUS", cores.cpus.c_str(), 1);
 
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
@@ -109,6 +113,7 @@ int main(int argc, char** argv) {
   }
 
   std::printf("MagFloor %s up on DDS domain %u (%s)\n", inst.name().c_str(), domain_id, config_file.c_str());
+  std::printf("  loops on CPU %s (%s)\n", cores.cpus.c_str(), cores.why.c_str());
   for (const auto& r : running) std::printf("  %-16s pid %d\n", r.spec.instance.c_str(), r.pid);
   if (!not_built.empty()) {
     std::string list;

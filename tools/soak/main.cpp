@@ -26,8 +26,10 @@
 #include "common/diagnostics/soak_report.hpp"
 #include "common/launch/local_stack.hpp"
 #include "common/launch/process_stats.hpp"
+#include "common/launch/realtime_cores.hpp"
 #include "common/launch/spawn.hpp"
 #include "common/realtime/host_stall_probe.hpp"
+#include "common/realtime/thread_policy.hpp"
 #include "common/service/fastdds_log.hpp"
 #include "controllerPubSubTypes.h"
 #include "systemPubSubTypes.h"
@@ -306,6 +308,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // The stack's loops go where its launcher will put them, and the witness knows which cores they are.
+    const auto cores = mf::launch::local_realtime_cores(mf::config::load_installation_file(file),
+                                                        mf::realtime::affinity_of(0), std::getenv("MAGFLOOR_RT_CPUS"));
+    setenv("MAGFLOOR_RT_CPUS", cores.cpus.c_str(), 1);
     Soak soak(o, file);
     return soak.run();
   } catch (const std::exception& e) {

@@ -55,7 +55,7 @@ TEST(SoakReport, AShutOffAFailSafeAGrowingServiceOrAMissingOneFails) {
 TEST(SoakReport, SaysHowLateTheHostsOwnWitnessWoke) {
   auto r = quiet();
   EXPECT_EQ(r.to_text().find("the host itself"), std::string::npos);
-  r.host = {"SCHED_FIFO 90 on CPU 0", 3'600'000, 24.1, 1'797'320'384'622'000'000, 7, {}};
+  r.host = {"SCHED_FIFO 90 on CPU 0, beside no loop", 3'600'000, 24.1, 1'797'320'384'622'000'000, 7, {}};
   const std::string t = r.to_text();
   EXPECT_NE(t.find("witness thread (SCHED_FIFO 90 on CPU 0, beside no loop) woke at most 24.1 ms late"),
             std::string::npos) << t;

@@ -106,5 +106,33 @@ TEST(CoreKeepAwake, OffWhenTheEnvironmentSaysSo) {
   EXPECT_TRUE(CoreKeepAwake::enabled_by_environment());
 }
 
+TEST(SpinShare, KeepsSpinningOnACoreTheLoopsLeaveMostlyIdle) {
+  SpinShare share(0, 0);
+  for (int64_t ms = 1; ms <= 1000; ++ms) EXPECT_EQ(share.update(ms * 1'000'000, ms * 700'000), SpinShare::Verdict::kSpin);
+  EXPECT_EQ(share.steps_aside(), 0u);
+}
+
+TEST(SpinShare, StepsAsideWhenTheLoopsLeaveItLessThanTheFairServersShare) {
+  SpinShare share(0, 0);
+  EXPECT_EQ(share.update(400'000'000, 2'000'000), SpinShare::Verdict::kSpin);  // the window is not yet full
+  EXPECT_EQ(share.update(500'000'000, 20'000'000), SpinShare::Verdict::kStepAside);  // 4 %
+  EXPECT_EQ(share.update(1'000'000'000, 50'000'000), SpinShare::Verdict::kSpin);   // 6 % of the next window
+  EXPECT_EQ(share.steps_aside(), 1u);
+}
+
+TEST(SpinShare, ItsOwnSleepIsNoStarvation) {
+  SpinShare share(0, 0);
+  ASSERT_EQ(share.update(500'000'000, 1'000'000), SpinShare::Verdict::kStepAside);
+  share.restart(1'500'000'000, 1'000'000);  // back after one server period asleep, then spinning freely
+  EXPECT_EQ(share.update(2'000'000'000, 400'000'000), SpinShare::Verdict::kSpin);
+  EXPECT_EQ(share.steps_aside(), 1u);
+}
+
+TEST(SpinShare, StepsAsideAtOnceAfterALongStarvation) {
+  // Not run for 900 ms (the fair server is what runs it now): the first look says so.
+  SpinShare share(0, 0);
+  EXPECT_EQ(share.update(900'000'000, 1'000'000), SpinShare::Verdict::kStepAside);
+}
+
 }  // namespace
 }  // namespace mf::realtime
