@@ -36,6 +36,7 @@ class SpinShare {
   SpinShare(int64_t now_ns, int64_t cpu_ns) : window_start_ns_(now_ns), window_cpu_ns_(cpu_ns) {}
   // After each run of spins: the monotonic clock and the spinner's own CPU time.
   Verdict update(int64_t now_ns, int64_t cpu_ns);
+  bool window_full(int64_t now_ns) const { return now_ns - window_start_ns_ >= kWindowNs; }
   // A new window from here: after the spinner has stepped aside.
   void restart(int64_t now_ns, int64_t cpu_ns) {
     window_start_ns_ = now_ns;
