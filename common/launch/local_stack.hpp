@@ -39,6 +39,7 @@ class LocalStack {
   int stop(std::chrono::milliseconds grace = std::chrono::seconds(20));
   std::string output() const;
   const std::string& config_file() const { return config_file_; }
+  const std::string& log_file() const { return log_file_; }
 
  private:
   std::string config_file_;

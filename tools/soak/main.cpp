@@ -100,7 +100,7 @@ class Soak {
                    stack_.output().c_str());
       return 2;
     }
-    std::printf("soak: %s levitates on DDS domain %u; %.0f minutes from now\n", o_.installation.c_str(), o_.domain,
+    std::printf("soak: %s levitates on DDS domain %u; %g minutes from now\n", o_.installation.c_str(), o_.domain,
                 o_.minutes);
     std::fflush(stdout);
     drain_events();  // the start-up's own events are not the soak's
@@ -159,7 +159,12 @@ class Soak {
     stack_.stop();
     std::fputs(report_.to_text().c_str(), stdout);
     if (!o_.out.empty()) std::ofstream(o_.out) << report_.to_json().dump(2) << "\n";
-    return report_.failures().empty() ? 0 : 1;
+    if (report_.failures().empty()) {
+      std::remove(stack_.log_file().c_str());
+      return 0;
+    }
+    std::printf("the stack's own log (every service's lines): %s\n", stack_.log_file().c_str());
+    return 1;
   }
 
  private:
