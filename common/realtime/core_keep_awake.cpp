@@ -61,7 +61,7 @@ void spin(int cpu, const std::atomic<bool>& stop, std::atomic<uint64_t>& steps_a
     const int64_t now = monotonic_ns();
     // The thread's CPU clock is a system call, the monotonic clock is not (vDSO): the former once a window only.
     if (!share.window_full(now) || share.update(now, thread_cpu_ns()) != SpinShare::Verdict::kStepAside) continue;
-    steps_aside.fetch_add(1, std::memory_order_relaxed);
+    steps_aside.store(share.steps_aside(), std::memory_order_relaxed);
     step_aside(stop);
     share.restart(monotonic_ns(), thread_cpu_ns());  // its own sleep is no starvation
   }
@@ -70,8 +70,8 @@ void spin(int cpu, const std::atomic<bool>& stop, std::atomic<uint64_t>& steps_a
 }  // namespace
 
 SpinShare::Verdict SpinShare::update(int64_t now_ns, int64_t cpu_ns) {
-  const int64_t wall = now_ns - window_start_ns_;
   if (!window_full(now_ns)) return Verdict::kSpin;
+  const int64_t wall = now_ns - window_start_ns_;
   const bool starved = static_cast<double>(cpu_ns - window_cpu_ns_) < kMinShare * static_cast<double>(wall);
   restart(now_ns, cpu_ns);
   if (!starved) return Verdict::kSpin;

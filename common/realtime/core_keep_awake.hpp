@@ -76,7 +76,7 @@ class CoreKeepAwake {
     int cpu = -1;
     int lock_fd = -1;
     std::atomic<bool> stop{false};
-    std::atomic<uint64_t> steps_aside{0};
+    std::atomic<uint64_t> steps_aside{0};  // its SpinShare's count, published by the spinner
     std::thread thread;
   };
   std::vector<std::unique_ptr<Spinner>> spinners_;
