@@ -46,7 +46,7 @@ void EventPublisher::post(EventRecord event) {
     }
     impl_->queue.push_back(std::move(event));
   }
-  impl_->cv.notify_one();
+  impl_->cv.notify_all();  // a flush() may wait on the same condition: notify_one could wake it instead of run()
 }
 
 uint64_t EventPublisher::dropped() const {

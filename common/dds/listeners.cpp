@@ -24,6 +24,7 @@ void post(EventSink* sink, EventSeverity severity, EventKind kind, const std::st
 
 void WriterHealthListener::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) {
   health_.matched.store(status.current_count);
+  if (gate_) gate_->open();
 }
 
 void WriterHealthListener::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& status) {

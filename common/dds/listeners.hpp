@@ -10,6 +10,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
 #include "common/dds/event_sink.hpp"
+#include "common/dds/filter_gate.hpp"
 #include "common/dds/health.hpp"
 
 namespace mf::dds {
@@ -45,6 +46,8 @@ struct DropCount {
 class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
  public:
   WriterHealthListener(std::string topic, EventSink* events) : topic_(std::move(topic)), events_(events) {}
+  // Opened at every match change: a remote reader's filter is in place or gone by then (filter_gate.hpp).
+  void set_filter_gate(FilterGate* gate) { gate_ = gate; }
   EntityHealth& health() { return health_; }
   const EntityHealth& health() const { return health_; }
 
@@ -60,6 +63,7 @@ class WriterHealthListener : public eprosima::fastdds::dds::DataWriterListener {
  private:
   std::string topic_;
   EventSink* events_;
+  FilterGate* gate_ = nullptr;
   EntityHealth health_;
   RepeatLimiter deadline_reports_;
 

@@ -348,6 +348,7 @@ fdds::ContentFilteredTopic* Participant::filtered_topic(fdds::Topic* related, co
                                                         const std::vector<std::string>& parameters,
                                                         const std::string& filter_class) {
   if (auto it = filtered_.find(filter_name); it != filtered_.end()) return it->second;
+  const ReaderSideFilters readers_own;
   fdds::ContentFilteredTopic* cft =
       filter_class.empty()
           ? participant_->create_contentfilteredtopic(filter_name, related, expression, parameters)

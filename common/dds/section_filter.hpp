@@ -11,6 +11,19 @@ inline constexpr const char* kSectionFilterClass = "MAGFLOOR_SECTION";
 // mf/coil_feedback's section reports only (its `report` flag, right after section_id): what the controller reads.
 inline constexpr const char* kSectionReportFilterClass = "MAGFLOOR_SECTION_REPORTS";
 
+// While one lives, the filters this thread's factories make are a reader's own (its ContentFilteredTopic's), not a
+// writer's for a remote reader: they take no part in the writer's filter gate (filter_gate.hpp).
+class ReaderSideFilters {
+ public:
+  ReaderSideFilters();
+  ~ReaderSideFilters();
+  ReaderSideFilters(const ReaderSideFilters&) = delete;
+  ReaderSideFilters& operator=(const ReaderSideFilters&) = delete;
+
+ private:
+  bool was_;
+};
+
 // Expression: "section_id = %0" or "mover_id = %0" (the class reads the leading key whatever its name); parameter 0:
 // the id.
 eprosima::fastdds::dds::IContentFilterFactory& section_filter_factory();

@@ -8,6 +8,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 
+#include "common/dds/filter_gate.hpp"
 #include "common/dds/listeners.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/topics.hpp"
@@ -26,6 +27,8 @@ class Writer {
         listener_(std::make_unique<WriterHealthListener>(std::string(spec.name), events)) {
     namespace fdds = eprosima::fastdds::dds;
     auto* topic = participant.topic<PubSubT>(spec.name);
+    gate_ = &filter_gate(topic->get_type_name());
+    listener_->set_filter_gate(gate_);
     fdds::DataWriterQos qos;
     if (publisher_->get_datawriter_qos_from_profile(std::string(spec.writer_profile), qos) != ReturnCode_t::RETCODE_OK)
       throw DdsError("writer profile '" + std::string(spec.writer_profile) + "' is not in the QoS file");
@@ -33,12 +36,21 @@ class Writer {
     writer_ = publisher_->create_datawriter(topic, qos, listener_.get(), fdds::StatusMask::all());
     if (!writer_) throw DdsError("could not create a writer on " + std::string(spec.name));
   }
-  ~Writer() { publisher_->delete_datawriter(writer_); }
+  ~Writer() {
+    publisher_->delete_datawriter(writer_);
+    gate_->open();  // the writer's own filters, deleted with it, closed it
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // Synchronous write (the 1 kHz path publishes synchronously). False if DDS refused the sample.
-  bool write(const Data& sample) { return writer_->write(const_cast<Data*>(&sample)); }
+  // Synchronous write (the 1 kHz path publishes synchronously). False if DDS refused the sample, or if it was
+  // skipped because a remote reader's filter was changing at that instant (filter_gate.hpp; skipped() counts them).
+  bool write(const Data& sample) {
+    if (!gate_->enter()) return false;
+    const bool written = writer_->write(const_cast<Data*>(&sample));
+    gate_->leave();
+    return written;
+  }
   // Tells readers the instance (key) is gone, e.g. on a clean stop.
   bool dispose(const Data& sample) {
     return writer_->dispose(const_cast<Data*>(&sample), eprosima::fastrtps::rtps::InstanceHandle_t()) ==
@@ -48,6 +60,8 @@ class Writer {
   HealthSnapshot health() const { return listener_->health().snapshot(); }
   void set_deadline_events(bool on) { listener_->set_deadline_events(on); }
   int matched() const { return listener_->health().matched.load(); }
+  // Writes of this topic's type in this process skipped at a filter change (the gate is per type).
+  uint64_t skipped() const { return gate_->skipped(); }
 
   // Waits until at least `readers` readers matched; false on timeout.
   bool wait_for_readers(int readers, std::chrono::milliseconds timeout) const {
@@ -64,6 +78,7 @@ class Writer {
  private:
   eprosima::fastdds::dds::Publisher* publisher_;
   std::unique_ptr<WriterHealthListener> listener_;
+  FilterGate* gate_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 

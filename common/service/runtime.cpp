@@ -27,6 +27,7 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/service/crash_report.hpp"
 #include "common/service/fastdds_log.hpp"
 #include "common/translate/text.hpp"
 #include "systemPubSubTypes.h"
@@ -240,8 +241,9 @@ Runtime::~Runtime() {
     impl_->signal_thread.join();
   }
   if (impl_ && impl_->state_writer) impl_->state_writer->dispose(impl_->state_msg);
-  events_.reset();
+  // The command reader's listener posts to the events (a commanding peer that leaves): it goes first.
   impl_.reset();
+  events_.reset();
   participant_.reset();
 }
 
@@ -324,6 +326,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   logger->set_pattern("%H:%M:%S.%e %^%-5l%$ [%n] %v");
   logger->set_level(level);
   spdlog::set_default_logger(logger);
+  install_crash_report(rt->instance_);
 
   try {
     rt->config_file_ = opt.config_file.empty()

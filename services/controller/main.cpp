@@ -11,6 +11,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include "coilsPubSubTypes.h"
@@ -440,7 +441,7 @@ class ControllerService {
           e.severity = mf::dds::EventSeverity::kError;
           e.kind = mf::dds::EventKind::kFault;
           e.mover_id = mover_id_;
-          e.text = fmt::format("start-up of mover {} stopped: {}", mover_id_, seq.failure());
+          e.text = fmt::format("start-up of mover {} stopped: {}{}", mover_id_, seq.failure(), unreported_sections());
           spdlog::error("{}", e.text);
           rt_.events().post(e);
           return;
@@ -449,6 +450,17 @@ class ControllerService {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+  }
+
+  // Which sections sent no report, and how many amplifiers' feedback writers the reader matched: a section that
+  // never matched was not discovered; one that matched and sent nothing is silent on the transport.
+  std::string unreported_sections() const {
+    std::vector<int> silent;
+    for (size_t k = 0; k < sections_.size(); ++k)
+      if (!seen_[k]) silent.push_back(sections_[k].id);
+    if (silent.empty()) return "";
+    return fmt::format(" (no report from section {}; mf/coil_feedback's reader matched {} writers of {} sections)",
+                       fmt::join(silent, ", "), feedback_.matched(), sections_.size());
   }
 
   mf::service::Runtime& rt_;

@@ -81,6 +81,37 @@ TEST_F(ContractTest, SectionFilterDeliversOnlyThatSection) {
   EXPECT_EQ(other, 0);
 }
 
+// Fast DDS 2.9 adds and removes a remote reader's writer-side filter without the writer's lock, while the writer may
+// be writing (common/dds/filter_gate.hpp): a writer that never stops writing lives through 150 filtered readers coming
+// and going, and each of them gets its own mover's samples only.
+TEST_F(ContractTest, AWriterLivesThroughFilteredReadersComingAndGoing) {
+  Process publisher({test_bin_path("mf-dds-peer"), "publish-poses", std::to_string(test_domain_id())});
+  ASSERT_TRUE(publisher.wait_for_output("publishing", 10s));
+  mf::dds::Participant participant(options("test/filter-churn"));
+  const auto filter = mf::dds::mover_filter(mf::dds::kPoseTopic, 1);
+  int rounds = 0;
+  for (; rounds < 150 && publisher.running(); ++rounds) {
+    mf::dds::Reader<mf::msg::MoverPosePubSubType> reader(participant, mf::dds::kPoseTopic, nullptr, &filter);
+    mf::msg::MoverPose pose;
+    bool got = false;
+    for (int i = 0; i < 100 && !got && publisher.running(); ++i) got = reader.wait_for_data(50ms) && reader.take(pose);
+    if (!got) {
+      const bool alive = publisher.running();
+      FAIL() << "round " << rounds << ": "
+             << (alive ? "no pose within 5 s" : "the writer died, " + mf::launch::describe_exit(publisher.wait(1s)))
+             << "\n" << publisher.output();
+    }
+    EXPECT_EQ(pose.mover_id(), 1) << "round " << rounds;
+  }
+  EXPECT_EQ(rounds, 150) << "the writer died:\n" << publisher.output();
+  ASSERT_TRUE(publisher.running()) << publisher.output();
+  publisher.signal(SIGTERM);
+  const int status = publisher.wait(10s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << publisher.output();
+  EXPECT_TRUE(publisher.wait_for_output("skipped", 1s)) << publisher.output();
+  std::printf("%s", publisher.output().c_str());
+}
+
 TEST_F(ContractTest, DeadWriterIsADeadlineMissAndAnEventWithinThreePeriods) {
   const auto domain = std::to_string(test_domain_id());
   mf::dds::Participant participant(options("test/events"));

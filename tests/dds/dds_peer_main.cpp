@@ -2,6 +2,7 @@
 //   mf-dds-peer echo DOMAIN
 //   mf-dds-peer publish-targets DOMAIN [SECTIONS]     CoilTargets at 1 kHz for sections 0..SECTIONS-1
 //   mf-dds-peer watch-targets DOMAIN                  a reader with deadline, reporting on mf/events
+//   mf-dds-peer publish-poses DOMAIN                  MoverPose for movers 0 and 1 as fast as it can write
 #include <signal.h>
 
 #include <atomic>
@@ -81,6 +82,26 @@ int run_publish_targets(mf::dds::Participant& p, int sections) {
   return 0;
 }
 
+// A writer that is always writing, for the test of filtered readers that come and go (filter_gate.hpp): it prints
+// how many writes its gate skipped when it stops, so the test knows it lived through every change.
+int run_publish_poses(mf::dds::Participant& p) {
+  mf::dds::Writer<mf::msg::MoverPosePubSubType> writer(p, mf::dds::kPoseTopic);
+  mf::msg::MoverPose sample;
+  mf::testing::fill(sample, 0);
+  std::printf("publishing\n");
+  std::fflush(stdout);
+  uint64_t written = 0;
+  for (uint64_t k = 0; !g_stop; ++k) {
+    sample.mover_id(static_cast<uint16_t>(k & 1));
+    sample.frame_number(static_cast<uint32_t>(k));
+    written += writer.write(sample) ? 1 : 0;
+  }
+  std::printf("written %llu, skipped %llu\n", static_cast<unsigned long long>(written),
+              static_cast<unsigned long long>(writer.skipped()));
+  std::fflush(stdout);
+  return 0;
+}
+
 int run_watch_targets(mf::dds::Participant& p) {
   mf::dds::EventPublisher events(p, "watcher");
   mf::dds::Reader<mf::msg::CoilTargetsPubSubType> reader(p, mf::dds::kCoilTargetsTopic, &events);
@@ -104,7 +125,7 @@ int run_watch_targets(mf::dds::Participant& p) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|watch-targets DOMAIN [SECTIONS]\n");
+    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|watch-targets|publish-poses DOMAIN [SECTIONS]\n");
     return 2;
   }
   signal(SIGTERM, on_signal);
@@ -123,6 +144,7 @@ int main(int argc, char** argv) {
     return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);
   }
   if (mode == "watch-targets") return run_watch_targets(participant);
+  if (mode == "publish-poses") return run_publish_poses(participant);
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
   return 2;
 }
