@@ -8,8 +8,9 @@
 //
 // Our filter factories (section_filter.cpp) are called on that thread as the change begins (the filter made or
 // deleted), and the writer's listener hears the match change right after it ends (EDP's onWriterMatched). A gate per
-// topic type closes between the two: the change waits for a write in flight to finish, and a write that finds the
-// gate closed is skipped rather than made to wait (the next sample follows a cycle later). A gate left closed by a
+// topic type closes between the two: the change waits for a write in flight to finish, and a stream's write that
+// finds the gate closed is skipped rather than made to wait (the next sample follows a cycle later); any other write
+// (a command, a reply, an event: never lost) waits it out (Writer::write). A gate left closed by a
 // change that ends without a match change (a reader altering its filter) opens by itself after kGateStaleNs.
 #include <atomic>
 #include <cstdint>
@@ -32,6 +33,7 @@ class FilterGate {
   // The writer side: true if the write may go ahead (then leave() after it), false to skip it.
   bool enter();
   void leave();
+  // Writes that found the gate closed (skipped, or retried if not a stream's).
   uint64_t skipped() const { return skipped_.load(std::memory_order_relaxed); }
 
  private:

@@ -24,6 +24,7 @@ class Writer {
   // `events` may be null (the events writer itself). `override_qos` changes the profile's QoS after it is fetched.
   Writer(Participant& participant, const TopicSpec& spec, EventSink* events = nullptr, const QosOverride& override_qos = {})
       : publisher_(participant.publisher()),
+        stream_(spec.stream),
         listener_(std::make_unique<WriterHealthListener>(std::string(spec.name), events)) {
     namespace fdds = eprosima::fastdds::dds;
     auto* topic = participant.topic<PubSubT>(spec.name);
@@ -43,10 +44,15 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // Synchronous write (the 1 kHz path publishes synchronously). False if DDS refused the sample, or if it was
-  // skipped because a remote reader's filter was changing at that instant (filter_gate.hpp; skipped() counts them).
+  // Synchronous write (the 1 kHz path publishes synchronously). False if DDS refused the sample, or if it was a
+  // stream's and skipped because a remote reader's filter was changing at that instant (filter_gate.hpp; skipped()
+  // counts them: the loop's next sample follows a cycle later).
   bool write(const Data& sample) {
-    if (!gate_->enter()) return false;
+    while (!gate_->enter()) {
+      if (stream_) return false;
+      // Not a stream: a command, a reply, an event. Never skipped: it waits out the change (kGateStaleNs at most).
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
     const bool written = writer_->write(const_cast<Data*>(&sample));
     gate_->leave();
     return written;
@@ -77,6 +83,7 @@ class Writer {
 
  private:
   eprosima::fastdds::dds::Publisher* publisher_;
+  bool stream_;
   std::unique_ptr<WriterHealthListener> listener_;
   FilterGate* gate_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;

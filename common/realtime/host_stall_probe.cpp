@@ -47,7 +47,7 @@ void HostStallProbe::run() {
   const bool fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
   placement_ = std::string(fifo ? "SCHED_FIFO " + std::to_string(kPriority) : "normal scheduling (no real-time permission)") +
                (pinned ? " on CPU " + std::to_string(cpu) : " on any CPU") +
-               (pinned && !carries_loops(cpu) ? ", beside no loop" : ", above the loops");
+               (!pinned ? "" : !carries_loops(cpu) ? ", beside no loop" : fifo ? ", above the loops" : ", among the loops");
   placed_ = true;
   PeriodicTimer timer(1'000'000);  // the loops' own clock: absolute deadlines, re-anchored after a stall
   while (!stop_.load(std::memory_order_relaxed)) {
