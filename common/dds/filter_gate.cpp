@@ -1,8 +1,14 @@
 #include "common/dds/filter_gate.hpp"
 
+#include <chrono>
+#include <pthread.h>
+#include <sched.h>
+
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "common/dds/clock.hpp"
 
@@ -10,25 +16,103 @@ namespace mf::dds {
 
 // Sequentially consistent on both sides (Dekker): a change that closes and then sees no write in flight, and a write
 // that enters and then sees the gate open, cannot both go ahead.
-void FilterGate::close() {
-  closed_at_ns_.store(monotonic_ns());
-  const int64_t until = monotonic_ns() + kGateDrainNs;
-  while (writing_.load() > 0 && monotonic_ns() < until) {
-  }
+namespace {
+
+// The scheduling a changing thread had before close() raised it, restored at its next open().
+struct Raised {
+  bool raised = false;
+  int policy = SCHED_OTHER;
+  sched_param param{};
+};
+thread_local Raised t_raised;
+
+void raise_this_thread() {
+  if (t_raised.raised) return;
+  Raised r;
+  if (pthread_getschedparam(pthread_self(), &r.policy, &r.param) != 0) return;
+  if (r.policy == SCHED_FIFO && r.param.sched_priority >= kGateChangePriority) return;
+  sched_param high{};
+  high.sched_priority = kGateChangePriority;
+  if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &high) != 0) return;  // no permission: it runs as it was
+  r.raised = true;
+  t_raised = r;
 }
 
-void FilterGate::open() { closed_at_ns_.store(0); }
+void restore_this_thread() {
+  if (!t_raised.raised) return;
+  pthread_setschedparam(pthread_self(), t_raised.policy, &t_raised.param);
+  t_raised.raised = false;
+}
+
+}  // namespace
+
+namespace {
+
+// The gates this thread closed and has not opened again: only the thread that closed a gate opens it. A match callback
+// on another discovery thread (Fast DDS receives discovery over shared memory and UDP on different threads) must not
+// open a gate in the middle of this thread's change.
+struct HeldGates {
+  std::array<const FilterGate*, 8> gates{};
+  bool take(const FilterGate* g) {
+    for (auto& held : gates)
+      if (held == g) {
+        held = nullptr;
+        return true;
+      }
+    return false;
+  }
+  void put(const FilterGate* g) {
+    for (auto& held : gates)
+      if (!held) {
+        held = g;
+        return;
+      }
+  }
+};
+thread_local HeldGates t_held;
+
+}  // namespace
+
+void FilterGate::close() {
+  raise_this_thread();
+  closers_.fetch_add(1);
+  t_held.put(this);
+  // However long the write in flight takes (a writer preempted mid-write, measured: an ordinary-priority writer beside
+  // a busy process): it always ends, and going ahead before it does is the crash. Spin briefly, then sleep, so that
+  // a writer preempted on this CPU gets it back. A drain that outlasted half the stale time is done again from a
+  // fresh close time: a writer may have taken the gate for stale meanwhile (measured: the crash again, 2 in 80).
+  do {
+    closed_at_ns_.store(monotonic_ns());
+    for (int spins = 0; writing_.load() > 0; ++spins) {
+      if (spins > 2000) std::this_thread::sleep_for(std::chrono::microseconds(10));
+    }
+  } while (monotonic_ns() - closed_at_ns_.load() >= kGateStaleNs / 2);
+}
+
+void FilterGate::open() {
+  if (t_held.take(this)) closers_.fetch_sub(1);
+  restore_this_thread();
+}
 
 bool FilterGate::enter() {
+  // A writer that keeps finding the gate closed does not touch writing_, so the change's drain sees it empty.
+  if (closed_recently()) return refuse();
   writing_.fetch_add(1);
-  const int64_t closed_at = closed_at_ns_.load();
-  if (closed_at == 0 || monotonic_ns() - closed_at > kGateStaleNs) return true;
+  if (!closed_recently()) return true;
   writing_.fetch_sub(1);
-  skipped_.fetch_add(1, std::memory_order_relaxed);
-  return false;
+  return refuse();
 }
 
 void FilterGate::leave() { writing_.fetch_sub(1); }
+
+bool FilterGate::closed_recently() const {
+  return closers_.load() > 0 && monotonic_ns() - closed_at_ns_.load() <= kGateStaleNs;
+}
+
+bool FilterGate::refuse() {
+  skipped_.fetch_add(1, std::memory_order_relaxed);
+  return false;
+}
 
 FilterGate& filter_gate(const std::string& type_name) {
   static std::mutex mutex;

@@ -8,7 +8,7 @@
 //
 // Our filter factories (section_filter.cpp) are called on that thread as the change begins (the filter made or
 // deleted), and the writer's listener hears the match change right after it ends (EDP's onWriterMatched). A gate per
-// topic type closes between the two: the change waits for a write in flight to finish, and a stream's write that
+// topic type closes between the two: the change waits for a write in flight to finish (however long), and a stream's write that
 // finds the gate closed is skipped rather than made to wait (the next sample follows a cycle later); any other write
 // (a command, a reply, an event: never lost) waits it out (Writer::write). A gate left closed by a
 // change that ends without a match change (a reader altering its filter) opens by itself after kGateStaleNs.
@@ -18,17 +18,24 @@
 
 namespace mf::dds {
 
-// At most this many consecutive 1 kHz samples are skipped by a gate nobody opened: fewer than the controller's pose
-// staleness (5 frames) and the amplifiers' target silence (25 ms) tolerate.
-inline constexpr int64_t kGateStaleNs = 3'000'000;
-// How long a change waits for a write in flight (microseconds, unless the writer was preempted mid-write).
-inline constexpr int64_t kGateDrainNs = 1'000'000;
+// A gate nobody opened opens by itself after this long. It must outlast any real change: a change whose thread was
+// preempted between closing and changing the map, with the gate already open again, was the crash once more (the
+// contract case beside a busy process: 14 of 80 runs killed with 3 ms here, 0 of 40 with longer). The changing
+// thread is raised above the loops while the gate is closed (FilterGate::close), so a real change takes
+// microseconds; only a change that ends without a match callback (a reader altering its filter, which none of ours
+// does) waits this out, its writers skipping up to 20 samples of a 1 kHz stream.
+inline constexpr int64_t kGateStaleNs = 20'000'000;
+
+// Above the loops' SCHED_FIFO 80 (common/realtime/thread_policy.hpp): no loop preempts a change it waits for.
+inline constexpr int kGateChangePriority = 81;
 
 class FilterGate {
  public:
-  // The discovery side: a writer-side filter of this type is about to be made, changed or deleted.
+  // The discovery side: a writer-side filter of this type is about to be made, changed or deleted. The calling
+  // thread runs at SCHED_FIFO kGateChangePriority (above every loop) until it opens a gate again, where permitted.
   void close();
-  // The writer's listener: the match change is complete.
+  // The writer's listener: the match change is complete (the calling thread's own scheduling back). Opens only a
+  // gate this thread closed.
   void open();
   // The writer side: true if the write may go ahead (then leave() after it), false to skip it.
   bool enter();
@@ -37,7 +44,11 @@ class FilterGate {
   uint64_t skipped() const { return skipped_.load(std::memory_order_relaxed); }
 
  private:
-  std::atomic<int64_t> closed_at_ns_{0};  // 0: open
+  bool closed_recently() const;
+  bool refuse();
+
+  std::atomic<int> closers_{0};           // threads in a change of this type's filters (open: 0)
+  std::atomic<int64_t> closed_at_ns_{0};  // the latest close
   std::atomic<int> writing_{0};
   std::atomic<uint64_t> skipped_{0};
 };

@@ -3,6 +3,8 @@
 #include "common/dds/filter_gate.hpp"
 
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -40,31 +42,67 @@ TEST(FilterGate, AGateNobodyOpensOpensItselfAfterItsStaleTime) {
   std::this_thread::sleep_for(std::chrono::nanoseconds(kGateStaleNs) + 1ms);
   ASSERT_TRUE(gate.enter());
   gate.leave();
+  gate.open();  // this thread's scheduling back (close raised it)
 }
 
-TEST(FilterGate, AChangeWaitsForTheWriteInFlight) {
+// However long the write takes: a writer preempted mid-write beside a busy process held one for milliseconds, and
+// a change that went ahead after a 1 ms drain killed it (SIGSEGV, the contract case beside a busy loop).
+TEST(FilterGate, AChangeWaitsForTheWriteInFlightHoweverLongItTakes) {
   FilterGate gate;
   ASSERT_TRUE(gate.enter());
   std::atomic<int64_t> closed_ns{0};
-  const int64_t start = monotonic_ns();
   std::thread change([&] {
     gate.close();
     closed_ns = monotonic_ns();
   });
-  std::this_thread::sleep_for(300us);
+  std::this_thread::sleep_for(5ms);
   const int64_t left = monotonic_ns();
   gate.leave();
   change.join();
   EXPECT_GE(closed_ns.load(), left) << "the change went ahead while the write was in flight";
-  EXPECT_LT(closed_ns.load() - start, kGateDrainNs + 50'000'000);
 }
 
-TEST(FilterGate, AChangeGoesAheadAfterItsDrainTimeIfAWriteNeverEnds) {
+TEST(FilterGate, AWriterThatKeepsFindingItClosedDoesNotHoldTheChangeUp) {
   FilterGate gate;
-  ASSERT_TRUE(gate.enter());  // and never leaves: a writer preempted for good
-  const int64_t start = monotonic_ns();
   gate.close();
-  EXPECT_GE(monotonic_ns() - start, kGateDrainNs);
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    while (!stop) {
+      if (gate.enter()) gate.leave();
+    }
+  });
+  const int64_t start = monotonic_ns();
+  for (int i = 0; i < 100; ++i) gate.close();  // each drains while the writer hammers the gate
+  EXPECT_LT(monotonic_ns() - start, 50'000'000);
+  gate.open();
+  stop = true;
+  writer.join();
+}
+
+TEST(FilterGate, TheChangingThreadRunsAboveTheLoopsUntilItOpensAGate) {
+  FilterGate gate;
+  int policy = 0;
+  sched_param before{}, during{}, after{};
+  pthread_getschedparam(pthread_self(), &policy, &before);
+  gate.close();
+  pthread_getschedparam(pthread_self(), &policy, &during);
+  const bool permitted = policy == SCHED_FIFO;
+  gate.open();
+  pthread_getschedparam(pthread_self(), &policy, &after);
+  if (permitted) {
+    EXPECT_EQ(during.sched_priority, kGateChangePriority);
+  }
+  EXPECT_EQ(after.sched_priority, before.sched_priority);
+}
+
+TEST(FilterGate, OnlyTheThreadThatClosedAGateOpensIt) {
+  FilterGate gate;
+  gate.close();
+  std::thread([&] { gate.open(); }).join();  // another discovery thread's match callback
+  EXPECT_FALSE(gate.enter());
+  gate.open();
+  ASSERT_TRUE(gate.enter());
+  gate.leave();
 }
 
 TEST(FilterGate, OneGatePerTopicType) {
