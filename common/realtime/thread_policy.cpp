@@ -203,6 +203,14 @@ Placement ThreadPolicy::place(pid_t tid, const std::string& name, ThreadClass th
   return p;
 }
 
+std::vector<pid_t> ThreadPolicy::threads_of(ThreadClass thread_class) const {
+  std::lock_guard lock(mutex_);
+  std::vector<pid_t> tids;
+  for (const Known& k : known_)
+    if (k.thread_class == thread_class) tids.push_back(k.tid);
+  return tids;
+}
+
 void ThreadPolicy::adopt(pid_t tid, const std::string& name, ThreadClass thread_class) {
   std::lock_guard lock(mutex_);
   known_.erase(std::remove_if(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; }), known_.end());

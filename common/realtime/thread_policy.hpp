@@ -92,6 +92,9 @@ class ThreadPolicy {
   // Touches `bytes` of the calling thread's stack, so that the loop never faults on it.
   static void prefault_stack(size_t bytes = 256 * 1024);
 
+  // The threads placed in `thread_class` so far (by enter, adopt or place).
+  std::vector<pid_t> threads_of(ThreadClass thread_class) const;
+
   const std::vector<int>& realtime_cpus() const { return realtime_cpus_; }
   const std::vector<int>& all_cpus() const { return all_cpus_; }
   // The cores the loops do not use (every core, when they use all): the transport threads'.

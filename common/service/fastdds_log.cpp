@@ -23,6 +23,7 @@ constexpr const char* kBenign[] = {"segment_size may be insufficient", "Automati
 // Said once per datagram while a peer does not answer ARP (its datagrams fill the socket's send buffer; the UDP
 // transports send without blocking: deploy/qos/magfloor_qos.xml): counted, and said at most once a second.
 constexpr const char* kSendDropped = "UDP send would have blocked";
+constexpr const char* kReceiveFailed = "Error receiving data";
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
  public:
@@ -31,6 +32,7 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
     for (const char* benign : kBenign)
       if (entry.message.find(benign) != std::string::npos) return;
     if (entry.message.find(kSendDropped) != std::string::npos) return count_dropped_send();
+    if (entry.message.find(kReceiveFailed) != std::string::npos) return count_receive_error(entry.message);
     const auto level = entry.kind == Log::Kind::Error ? spdlog::level::err
                        : entry.kind == Log::Kind::Warning ? spdlog::level::warn
                                                           : spdlog::level::debug;
@@ -47,8 +49,22 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
     dropped_ = 0;
     said_ = now;
   }
+  // The shared-memory listener's complaint, said once per 10 s with a count: a listener that spins on a message it
+  // cannot read (common/realtime/spin_watch.hpp) logs it at every turn, hundreds of thousands of lines.
+  void count_receive_error(const std::string& message) {
+    ++receive_errors_;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - receive_error_said_ < std::chrono::seconds(10)) return;
+    if (receive_errors_ > 1)
+      spdlog::warn("fastdds: {} more shared-memory receive errors since the last such line", receive_errors_ - 1);
+    spdlog::warn("fastdds: {}", message);
+    receive_errors_ = 0;
+    receive_error_said_ = now;
+  }
   uint64_t dropped_ = 0;
   std::chrono::steady_clock::time_point said_{};
+  uint64_t receive_errors_ = 0;
+  std::chrono::steady_clock::time_point receive_error_said_{};
 };
 
 }  // namespace
@@ -58,6 +74,11 @@ void route_fastdds_log_to_spdlog(bool warnings) {
   Log::ClearConsumers();
   Log::RegisterConsumer(std::make_unique<SpdlogConsumer>());
   Log::SetVerbosity(warnings ? Log::Kind::Warning : Log::Kind::Error);
+}
+
+void quiet_fastdds_warnings() {
+  using eprosima::fastdds::dds::Log;
+  Log::SetVerbosity(Log::Kind::Error);
 }
 
 }  // namespace mf::service

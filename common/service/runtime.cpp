@@ -5,9 +5,11 @@
 #include "common/realtime/core_keep_awake.hpp"
 #include "common/realtime/memory_monitor_placement.hpp"
 #include "common/realtime/shared_memory_prefault.hpp"
+#include "common/realtime/spin_watch.hpp"
 #include "common/realtime/thread_policy.hpp"
 
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -18,6 +20,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -113,6 +116,8 @@ struct Runtime::Impl {
   uint64_t keep_awake_steps_logged = 0;
   int64_t next_steps_log_ns = 0;
   int64_t next_monitor_placement_ns = 0;
+  mf::realtime::SpinWatch spin_watch;
+  int64_t next_spin_check_ns = 0;
   bool monitor_refusal_logged = false;
   int64_t next_prefault_ns = 0;
   bool prefault_logged = false;
@@ -162,6 +167,41 @@ void keep_cores_awake(Runtime::Impl& impl) {
                  "to run ahead of the loops", n);
     impl.keep_awake_steps_logged = n;
     impl.next_steps_log_ns = now + 60'000'000'000;
+  }
+}
+
+// Twice a second, from the start: a DDS transport thread that spins (common/realtime/spin_watch.hpp) is put to
+// SCHED_IDLE, where it runs only when its CPU has nothing else to run, and said as an error. The other transport
+// threads of every service on the host get their CPU back (measured: `ctl ping` unanswered beside the spin before,
+// answered after; transport_spin_test); what comes on that thread's port is lost.
+void stop_spinning_transport(Runtime& rt, Runtime::Impl& impl) {
+  const int64_t now = mf::dds::monotonic_ns();
+  if (now < impl.next_spin_check_ns) return;
+  impl.next_spin_check_ns = now + 500'000'000;
+  std::vector<mf::realtime::ThreadUsage> usage;
+  for (const pid_t tid : mf::realtime::ThreadPolicy::instance().threads_of(mf::realtime::ThreadClass::kTransport)) {
+    mf::realtime::ThreadUsage u;
+    if (mf::realtime::read_thread_usage(tid, u)) usage.push_back(u);
+  }
+  for (const auto& spin : impl.spin_watch.update(now, usage)) {
+    sched_param idle{};
+    const bool moved = sched_setscheduler(spin.tid, SCHED_IDLE, &idle) == 0;
+    if (moved) quiet_fastdds_warnings();
+    mf::dds::EventRecord e;
+    e.severity = mf::dds::EventSeverity::kError;
+    e.kind = mf::dds::EventKind::kFault;
+    e.text = fmt::format(
+        "DDS transport thread {} spun on its CPU ({:.0f} % of {} s, {} waits): most likely Fast DDS 2.9's "
+        "shared-memory listener stuck on a message whose sender left before it was read (fixed in Fast DDS 2.12.1, "
+        "eProsima/Fast-DDS#3992). {} What comes to this process on that shared-memory port is lost from now on "
+        "(discovery, commands and replies come over UDP too; a 1 kHz stream does not): restart it when the floor is "
+        "safe.",
+        spin.tid, 100 * spin.share, mf::realtime::SpinWatch::kWindowNs / 1'000'000'000, spin.switches,
+        moved ? "It now runs SCHED_IDLE, only when its CPU is otherwise idle, so that the other services' transport "
+                "threads run again; Fast DDS's warnings (one per spin) are off in this process."
+              : "It could not be taken off its scheduling.");
+    spdlog::error("{}", e.text);
+    rt.events().post(e);
   }
 }
 
@@ -405,6 +445,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
       report_loops(impl, self->instance_);
       prefault_shared_memory(impl);
       keep_cores_awake(impl);
+      stop_spinning_transport(*self, impl);
       place_memory_monitors(impl);
       self->participant().check_deadlines(mf::dds::monotonic_ns());
       if (!impl.command_reader->wait_for_data(std::chrono::milliseconds(kDeadlineCheckMs))) continue;

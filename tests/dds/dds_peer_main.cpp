@@ -3,6 +3,8 @@
 //   mf-dds-peer publish-targets DOMAIN [SECTIONS]     CoilTargets at 1 kHz for sections 0..SECTIONS-1
 //   mf-dds-peer watch-targets DOMAIN                  a reader with deadline, reporting on mf/events
 //   mf-dds-peer publish-poses DOMAIN                  MoverPose for movers 0 and 1 as fast as it can write
+//   mf-dds-peer announce-shm DOMAIN PORT              a participant on shared memory alone that announces itself
+//                                                     to shared-memory port PORT for 1 s, then leaves
 #include <signal.h>
 
 #include <atomic>
@@ -13,6 +15,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "common/realtime/thread_policy.hpp"
 #include "common/dds/clock.hpp"
@@ -123,14 +128,41 @@ int run_watch_targets(mf::dds::Participant& p) {
 }
 }  // namespace
 
+// Its first message to the port's owner, and its segment gone when it leaves: what a participant that fails at once
+// does (transport_spin_test).
+int run_announce_shm(uint32_t domain, uint32_t port) {
+  namespace fdds = eprosima::fastdds::dds;
+  fdds::DomainParticipantQos qos;
+  qos.name("peer/announce-shm");
+  qos.transport().use_builtin_transports = false;
+  auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+  qos.transport().user_transports.push_back(shm);
+  eprosima::fastdds::rtps::LocatorList own;
+  std::unique_ptr<eprosima::fastdds::rtps::TransportInterface>(shm->create_transport())->getDefaultUnicastLocators(own, port);
+  qos.wire_protocol().builtin.initialPeersList.push_back(*own.begin());
+  qos.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  auto* participant = factory->create_participant(domain, qos);
+  if (!participant) {
+    std::fprintf(stderr, "could not create the participant\n");
+    return 1;
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  factory->delete_participant(participant);
+  std::printf("announced to port %u and left\n", port);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|watch-targets|publish-poses DOMAIN [SECTIONS]\n");
+    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|watch-targets|publish-poses DOMAIN [SECTIONS] | announce-shm DOMAIN PORT\n");
     return 2;
   }
   signal(SIGTERM, on_signal);
   signal(SIGINT, on_signal);
   const std::string mode = argv[1];
+  if (mode == "announce-shm" && argc > 3)
+    return run_announce_shm(static_cast<uint32_t>(std::atoi(argv[2])), static_cast<uint32_t>(std::strtoul(argv[3], nullptr, 10)));
   mf::dds::ParticipantOptions options;
   options.domain_id = static_cast<uint32_t>(std::atoi(argv[2]));
   options.name = "peer/" + mode;

@@ -34,3 +34,7 @@ magfloor_gtest(readme_test SOURCES readme_test.cpp DEPS magfloor_test_support LA
 add_dependencies(readme_test magfloor-launch magfloor-supervisor magfloorctl magfloor-spy magfloor-recorder magfloor-sim
   magfloor-amplifier magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner)
 set_tests_properties(readme_test PROPERTIES FIXTURES_REQUIRED magnetics_table)
+
+# A service's shared-memory listener made to spin (Fast DDS 2.9), found and put aside (issue 26).
+magfloor_gtest(transport_spin_test SOURCES transport_spin_test.cpp DEPS magfloor_test_support LABELS system TIMEOUT 120)
+add_dependencies(transport_spin_test magfloor-supervisor magfloorctl mf-dds-peer)
