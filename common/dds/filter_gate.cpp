@@ -10,12 +10,12 @@
 #include <mutex>
 #include <thread>
 
+#include <spdlog/spdlog.h>
+
 #include "common/dds/clock.hpp"
 
 namespace mf::dds {
 
-// Sequentially consistent on both sides (Dekker): a change that closes and then sees no write in flight, and a write
-// that enters and then sees the gate open, cannot both go ahead.
 namespace {
 
 // The scheduling a changing thread had before close() raised it, restored at its next open().
@@ -43,10 +43,6 @@ void restore_this_thread() {
   pthread_setschedparam(pthread_self(), t_raised.policy, &t_raised.param);
   t_raised.raised = false;
 }
-
-}  // namespace
-
-namespace {
 
 // The gates this thread closed and has not opened again: only the thread that closed a gate opens it. A match callback
 // on another discovery thread (Fast DDS receives discovery over shared memory and UDP on different threads) must not
@@ -77,14 +73,33 @@ void FilterGate::close() {
   raise_this_thread();
   closers_.fetch_add(1);
   t_held.put(this);
-  // However long the write in flight takes (a writer preempted mid-write, measured: an ordinary-priority writer beside
-  // a busy process): it always ends, and going ahead before it does is the crash. Spin briefly, then sleep, so that
-  // a writer preempted on this CPU gets it back. A drain that outlasted half the stale time is done again from a
-  // fresh close time: a writer may have taken the gate for stale meanwhile (measured: the crash again, 2 in 80).
+  drain();
+}
+
+// However long the write in flight takes (a writer preempted mid-write, measured: an ordinary-priority writer beside
+// a busy process), up to kGateDrainLimitNs: going ahead before it ends is the crash. Spin briefly, then sleep, so
+// that a writer preempted on this CPU gets it back. A drain that outlasted half the stale time is done again from a
+// fresh close time: a writer may have taken the gate for stale meanwhile (measured: the crash again, 2 in 80).
+void FilterGate::drain() {
+  const int64_t start_ns = monotonic_ns();
+  bool reported = false;
   do {
     closed_at_ns_.store(monotonic_ns());
     for (int spins = 0; writing_.load() > 0; ++spins) {
-      if (spins > 2000) std::this_thread::sleep_for(std::chrono::microseconds(10));
+      if (spins <= 2000) continue;
+      const int64_t waited_ns = monotonic_ns() - start_ns;
+      if (!reported && waited_ns >= kGateDrainReportNs) {
+        reported = true;
+        spdlog::warn("a reader's filter on {} waits for a write in flight ({} ms so far)", type_name_,
+                     waited_ns / 1'000'000);
+      }
+      if (waited_ns >= kGateDrainLimitNs) {
+        forced_.fetch_add(1, std::memory_order_relaxed);
+        spdlog::error("a reader's filter on {} changes with a write still in flight after {} ms", type_name_,
+                      waited_ns / 1'000'000);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(10));
     }
   } while (monotonic_ns() - closed_at_ns_.load() >= kGateStaleNs / 2);
 }
@@ -94,6 +109,8 @@ void FilterGate::open() {
   restore_this_thread();
 }
 
+// Sequentially consistent on both sides (Dekker): a change that closes and then sees no write in flight, and a write
+// that enters and then sees the gate open, cannot both go ahead.
 bool FilterGate::enter() {
   // A writer that keeps finding the gate closed does not touch writing_, so the change's drain sees it empty.
   if (closed_recently()) return refuse();
@@ -120,7 +137,7 @@ FilterGate& filter_gate(const std::string& type_name) {
   static auto* gates = new std::map<std::string, std::unique_ptr<FilterGate>>();
   std::lock_guard lock(mutex);
   auto& gate = (*gates)[type_name];
-  if (!gate) gate = std::make_unique<FilterGate>();
+  if (!gate) gate = std::make_unique<FilterGate>(type_name);
   return *gate;
 }
 

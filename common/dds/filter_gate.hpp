@@ -8,13 +8,15 @@
 //
 // Our filter factories (section_filter.cpp) are called on that thread as the change begins (the filter made or
 // deleted), and the writer's listener hears the match change right after it ends (EDP's onWriterMatched). A gate per
-// topic type closes between the two: the change waits for a write in flight to finish (however long), and a stream's write that
-// finds the gate closed is skipped rather than made to wait (the next sample follows a cycle later); any other write
-// (a command, a reply, an event: never lost) waits it out (Writer::write). A gate left closed by a
-// change that ends without a match change (a reader altering its filter) opens by itself after kGateStaleNs.
+// topic type closes between the two: the change waits for a write in flight to finish (up to kGateDrainLimitNs),
+// and a stream's write that finds the gate closed is skipped rather than made to wait (the next sample follows a
+// cycle later); any other write (a command, a reply, an event: never lost) waits it out (Writer::write). A gate
+// left closed by a change that ends without a match change (a reader altering its filter) opens by itself after
+// kGateStaleNs.
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace mf::dds {
 
@@ -26,11 +28,19 @@ namespace mf::dds {
 // does) waits this out, its writers skipping up to 20 samples of a 1 kHz stream.
 inline constexpr int64_t kGateStaleNs = 20'000'000;
 
+// A change that has waited this long for a write in flight says so, and after kGateDrainLimitNs goes ahead. A
+// write that takes a second is blocked inside Fast DDS (on the writer's mutex or its history), not walking the
+// filters; a discovery thread that waited on it for ever would stop its participant's discovery and, with it, a
+// stack's start-up.
+inline constexpr int64_t kGateDrainReportNs = 100'000'000;
+inline constexpr int64_t kGateDrainLimitNs = 1'000'000'000;
+
 // Above the loops' SCHED_FIFO 80 (common/realtime/thread_policy.hpp): no loop preempts a change it waits for.
 inline constexpr int kGateChangePriority = 81;
 
 class FilterGate {
  public:
+  explicit FilterGate(std::string type_name = "") : type_name_(std::move(type_name)) {}
   // The discovery side: a writer-side filter of this type is about to be made, changed or deleted. The calling
   // thread runs at SCHED_FIFO kGateChangePriority (above every loop) until it opens a gate again, where permitted.
   void close();
@@ -42,15 +52,21 @@ class FilterGate {
   void leave();
   // Writes that found the gate closed (skipped, or retried if not a stream's).
   uint64_t skipped() const { return skipped_.load(std::memory_order_relaxed); }
+  // Changes that went ahead after kGateDrainLimitNs with a write still in flight.
+  uint64_t forced() const { return forced_.load(std::memory_order_relaxed); }
 
  private:
   bool closed_recently() const;
   bool refuse();
+  void drain();
+
+  const std::string type_name_;
 
   std::atomic<int> closers_{0};           // threads in a change of this type's filters (open: 0)
   std::atomic<int64_t> closed_at_ns_{0};  // the latest close
   std::atomic<int> writing_{0};
   std::atomic<uint64_t> skipped_{0};
+  std::atomic<uint64_t> forced_{0};
 };
 
 // This process's gate for a topic type (by its DDS type name), made on first use and kept for the process's life.

@@ -9,9 +9,12 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 namespace mf::testing {
 
@@ -57,6 +60,24 @@ std::string Process::output() const {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::string Process::notable_output(size_t max_lines) const {
+  static const std::regex notable(R"((warning|error|critical|fatal|killed|start-up|lost participant|FAILED))");
+  std::vector<std::string> kept;
+  std::set<std::string> seen;
+  std::stringstream all(output());
+  for (std::string line; std::getline(all, line);) {
+    if (!std::regex_search(line, notable)) continue;
+    // The same complaint at another time is the same line: compare without the leading time stamp.
+    const auto body = line.find(' ') == std::string::npos ? line : line.substr(line.find(' ') + 1);
+    if (seen.insert(body).second) kept.push_back(line);
+  }
+  const size_t from = kept.size() > max_lines ? kept.size() - max_lines : 0;
+  std::string out;
+  if (from > 0) out = "(" + std::to_string(from) + " earlier notable lines left out)\n";
+  for (size_t k = from; k < kept.size(); ++k) out += kept[k] + "\n";
+  return out;
 }
 
 bool Process::wait_for_output(const std::string& text, std::chrono::milliseconds timeout) const {

@@ -23,6 +23,9 @@ class Process {
   int wait(std::chrono::milliseconds timeout);
   // Everything the process printed on stdout and stderr so far.
   std::string output() const;
+  // The lines of output() a failure is read by: warnings, errors, fatal signals and start-up steps, the same line
+  // repeated once, at most `max_lines` (the newest). A stack's log is mostly info lines that hide them.
+  std::string notable_output(size_t max_lines = 60) const;
   // Waits until the output contains `text`; false on timeout.
   bool wait_for_output(const std::string& text, std::chrono::milliseconds timeout) const;
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -66,6 +67,8 @@ class Levitation : public ::testing::Test {
     up_->signal(SIGTERM);
     const int status = up_->wait(20s);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << up_->output();
+    // Last, where a reader of a long failure looks first: what the stack warned of (its full log is above).
+    if (HasFailure()) std::cout << "the stack's notable lines:\n" << up_->notable_output() << std::flush;
     clean_dds_shared_memory();
     std::remove(config_.c_str());
   }

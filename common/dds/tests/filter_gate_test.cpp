@@ -45,9 +45,9 @@ TEST(FilterGate, AGateNobodyOpensOpensItselfAfterItsStaleTime) {
   gate.open();  // this thread's scheduling back (close raised it)
 }
 
-// However long the write takes: a writer preempted mid-write beside a busy process held one for milliseconds, and
-// a change that went ahead after a 1 ms drain killed it (SIGSEGV, the contract case beside a busy loop).
-TEST(FilterGate, AChangeWaitsForTheWriteInFlightHoweverLongItTakes) {
+// A writer preempted mid-write beside a busy process held one for milliseconds, and a change that went ahead after
+// a 1 ms drain killed it (SIGSEGV, the contract case beside a busy loop).
+TEST(FilterGate, AChangeWaitsForTheWriteInFlight) {
   FilterGate gate;
   ASSERT_TRUE(gate.enter());
   std::atomic<int64_t> closed_ns{0};
@@ -60,6 +60,24 @@ TEST(FilterGate, AChangeWaitsForTheWriteInFlightHoweverLongItTakes) {
   gate.leave();
   change.join();
   EXPECT_GE(closed_ns.load(), left) << "the change went ahead while the write was in flight";
+  EXPECT_EQ(gate.forced(), 0u);
+}
+
+// A write that never ends (blocked inside Fast DDS) must not stop the discovery thread for ever: the change waits
+// kGateDrainLimitNs, says so and goes ahead.
+TEST(FilterGate, AChangeGoesAheadAfterItsLimitWhenAWriteNeverEnds) {
+  FilterGate gate("mf::msg::MoverPose");
+  ASSERT_TRUE(gate.enter());
+  const int64_t start = monotonic_ns();
+  std::thread([&] {
+    gate.close();
+    gate.open();
+  }).join();
+  const int64_t waited = monotonic_ns() - start;
+  EXPECT_GE(waited, kGateDrainLimitNs);
+  EXPECT_LT(waited, 3 * kGateDrainLimitNs);
+  EXPECT_EQ(gate.forced(), 1u);
+  gate.leave();
 }
 
 TEST(FilterGate, AWriterThatKeepsFindingItClosedDoesNotHoldTheChangeUp) {
