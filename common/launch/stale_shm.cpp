@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <signal.h>
@@ -10,6 +11,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <set>
 
 #include "common/launch/shm_ports.hpp"
@@ -29,6 +31,13 @@ bool abandoned(const std::string& path) {
   if (free) ::flock(fd, LOCK_UN);
   ::close(fd);
   return free;
+}
+
+// Made (or last changed) at least kStaleAfterSeconds ago.
+bool old_enough(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return false;
+  return ::time(nullptr) - st.st_mtime >= kStaleAfterSeconds;
 }
 
 void remove_file(const std::string& dir, const std::string& name, ShmCleanReport& report) {
@@ -68,6 +77,10 @@ ShmCleanReport clean_stale_shared_memory(const std::string& dir) {
     ++report.ports_removed;
   }
   for (const std::string& lock : locks) {
+    if (!old_enough(dir + "/" + lock)) {
+      ++report.too_new;
+      continue;
+    }
     if (!abandoned(dir + "/" + lock)) {
       ++report.in_use;
       continue;

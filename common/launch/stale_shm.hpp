@@ -13,11 +13,20 @@ struct ShmCleanReport {
   int segments_removed = 0;
   int ports_removed = 0;
   int in_use = 0;                     // lock files a live process holds
+  int too_new = 0;                    // lock files made less than kStaleAfterSeconds ago, left alone
   std::vector<std::string> removed;   // file names
 };
 
-// Cleans `dir` (/dev/shm by default). Files of live owners are never touched. Not to be run while another process
-// of this host is creating its participant (its lock may not be taken yet): the launcher runs it before starting.
+// A lock file younger than this is left alone, held or not. Fast DDS makes a lock file (open with O_CREAT) and then
+// takes it (flock): a cleaner that looks in between finds it free, and removing it, or the segment made right
+// after it, unlinks a live participant's memory. Its peers then cannot open the segment, and Fast DDS 2.9's
+// listener spins on the first message from it (common/realtime/spin_watch.hpp): a test that made its participant
+// while the launcher cleaned at start lost the whole stack so (CI at b7a3b2d). A leftover of a process that died
+// within this time of making it waits for the next clean.
+inline constexpr int kStaleAfterSeconds = 10;
+
+// Cleans `dir` (/dev/shm by default). Files of live owners are never touched, nor anything made in the last
+// kStaleAfterSeconds.
 ShmCleanReport clean_stale_shared_memory(const std::string& dir = "/dev/shm");
 
 // Removes shared-memory port `port`'s files from `dir`: fastrtps_port<N>, its lock files (_el, _sl) and its mutex

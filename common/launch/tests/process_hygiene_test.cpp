@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <signal.h>
 
 #include <cerrno>
+#include <ctime>
 
 #include "common/launch/domain_lock.hpp"
 #include "common/launch/shm_ports.hpp"
@@ -23,6 +25,11 @@ struct TempDir {
   TempDir() : path(fs::temp_directory_path() / ("mf_hygiene_" + std::to_string(getpid()))) { fs::create_directories(path); }
   ~TempDir() { fs::remove_all(path); }
   void touch(const std::string& name) const { std::ofstream(path / name) << "x"; }
+  // As a leftover of a process that died a minute ago.
+  void age(const std::string& name) const {
+    const timespec old[2] = {{::time(nullptr) - 60, 0}, {::time(nullptr) - 60, 0}};
+    ::utimensat(AT_FDCWD, (path / name).c_str(), old, 0);
+  }
   bool has(const std::string& name) const { return fs::exists(path / name); }
   fs::path path;
 };
@@ -32,8 +39,10 @@ TEST(StaleSharedMemory, RemovesWhatNoLiveProcessHoldsAndKeepsTheRest) {
   // A live port (its lock held, as Fast DDS holds it), a dead port above 65535 and a dead segment.
   for (const char* f : {"fastrtps_port7411", "fastrtps_port7411_el", "sem.fastrtps_port7411_mutex",
                         "fastrtps_port1073750000", "fastrtps_port1073750000_el", "sem.fastrtps_port1073750000_mutex",
-                        "fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "unrelated_el"})
+                        "fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "unrelated_el"}) {
     dir.touch(f);
+    dir.age(f);
+  }
   const int held = ::open((dir.path / "fastrtps_port7411_el").c_str(), O_RDONLY);
   ASSERT_GE(held, 0);
   ASSERT_EQ(::flock(held, LOCK_SH), 0);
@@ -49,6 +58,21 @@ TEST(StaleSharedMemory, RemovesWhatNoLiveProcessHoldsAndKeepsTheRest) {
   EXPECT_FALSE(dir.has("fastrtps_0123456789abcdef"));
   EXPECT_TRUE(dir.has("unrelated_el"));
   ::close(held);
+}
+
+// A lock nobody holds yet may be a participant's being made (Fast DDS makes the file, then takes it): left alone
+// until it is kStaleAfterSeconds old.
+TEST(StaleSharedMemory, KeepsAFreeLockMadeJustNowAndItsSegment) {
+  TempDir dir;
+  for (const char* f : {"fastrtps_fedcba9876543210", "fastrtps_fedcba9876543210_el"}) dir.touch(f);
+  const auto report = clean_stale_shared_memory(dir.path.string());
+  EXPECT_EQ(report.segments_removed, 0);
+  EXPECT_EQ(report.too_new, 1);
+  EXPECT_TRUE(dir.has("fastrtps_fedcba9876543210"));
+  EXPECT_TRUE(dir.has("fastrtps_fedcba9876543210_el"));
+  dir.age("fastrtps_fedcba9876543210_el");
+  EXPECT_EQ(clean_stale_shared_memory(dir.path.string()).segments_removed, 1);
+  EXPECT_FALSE(dir.has("fastrtps_fedcba9876543210"));
 }
 
 // A port of MagFloor's numbering (common/launch/shm_ports.hpp) left without its lock file: removed when its
