@@ -15,7 +15,9 @@ namespace fdds = eprosima::fastdds::dds;
 thread_local bool t_making_reader_filters = false;
 
 // A filter a writer keeps for a remote reader closes its type's gate when made, changed or deleted (filter_gate.hpp);
-// a reader's own (made under ReaderSideFilters, on the service's thread) is nobody's race.
+// a reader's own (made under ReaderSideFilters, on the service's thread) is nobody's race. Deleted: the factory
+// closes the gate before `delete`, never a destructor, which would wait out the write in flight with the filter
+// half destroyed and the write calling its evaluate() (tried: "pure virtual method called", the contract case).
 class GatedFilter : public fdds::IContentFilter {
  public:
   explicit GatedFilter(const char* type_name)
