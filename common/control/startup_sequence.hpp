@@ -24,7 +24,7 @@ struct StartupObservation {
   int sections_reporting = 0;      // sections whose coil feedback has arrived
   int sections_total = 0;
   int sections_drives_enabled = 0; // sections with every drive operation-enabled
-  bool pose_and_reference = false; // the controller has both
+  bool pose_and_reference = false; // the controller has both, and a pose frame within the last few cycles
   bool levitating = false;         // active, off the stator, within the steady band of the reference
   bool shut_off = false;
 };
@@ -33,6 +33,10 @@ struct StartupTimeouts {
   double amplifiers_s = 30;
   double drives_s = 5;
   double pose_s = 10;
+  // Pose and reference arriving without a gap this long before lifting off: a plant or camera that has just started
+  // sends its first frames unevenly (measured: the sim's plant thread began as the controller waited, and 11 ms after
+  // it lifted off on the first frame the pose was 20 cycles stale: shut off while lifting off).
+  double pose_steady_s = 0.5;
   double lift_off_s = 5;
   double steady_s = 0.3;  // levitating this long before the integrators come on
 };
@@ -58,6 +62,7 @@ class StartupSequence {
   StartupTimeouts t_;
   int64_t stage_start_ns_ = -1;
   int64_t steady_since_ns_ = -1;
+  int64_t pose_since_ns_ = -1;  // pose and reference fresh without a break since
   bool self_test_sent_ = false, self_test_result_ = false, self_test_passed_ = false;
   const char* failure_ = "";
 };

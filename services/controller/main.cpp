@@ -336,7 +336,9 @@ class ControllerService {
 
   void publish_observations(const mc::ControllerOutputs& out) {
     state_ = static_cast<int>(out.state);
-    pose_and_reference_ = have_pose_ && have_reference_;
+    // Fresh: a frame within the last 10 cycles, half the stale shut-off's 20 (a camera frame comes every 4), so that
+    // the start-up waits for a pose that arrives steadily (StartupTimeouts::pose_steady_s).
+    pose_and_reference_ = have_pose_ && have_reference_ && gap_cycles_ < 10;
     levitating_ = mc::steady_levitation(out);
     bool news = false;
     if (out.shutoff_now) {

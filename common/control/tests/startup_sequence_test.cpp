@@ -25,6 +25,8 @@ TEST(StartupSequence, SelfTestDrivesControlThenIntegrators) {
   o.sections_drives_enabled = 8;
   EXPECT_EQ(s.next(o), StartupAction::kWait);  // drives up; now the pose
   o.pose_and_reference = true;
+  EXPECT_EQ(s.next(o), StartupAction::kWait) << "the pose must first arrive steadily";
+  o.now_ns += 500 * kMs;
   EXPECT_EQ(s.next(o), StartupAction::kEnableControl);
   s.action_taken(StartupAction::kEnableControl, o.now_ns);
   o.levitating = true;
@@ -69,10 +71,58 @@ TEST(StartupSequence, TimeoutsAndShutoffsFail) {
   t.next(o);
   t.action_taken(StartupAction::kEnableDrives, 0);
   t.next(o);
+  t.next(o);
+  o.now_ns = 600 * kMs;
   EXPECT_EQ(t.next(o), StartupAction::kEnableControl);
   t.action_taken(StartupAction::kEnableControl, 0);
   o.shut_off = true;
   EXPECT_EQ(t.next(o), StartupAction::kFailed);
+}
+
+// A pose that breaks off before it has been steady for pose_steady_s starts the wait again: the sequence never lifts
+// off on a plant's or a camera's first uneven frames.
+TEST(StartupSequence, LiftsOffOnlyOnAPoseSteadyForHalfASecond) {
+  StartupSequence s;
+  StartupObservation o;
+  o.sections_total = o.sections_reporting = o.sections_drives_enabled = 1;
+  s.next(o);
+  s.action_taken(StartupAction::kRunSelfTest, 0);
+  s.self_test_done(true, "");
+  s.next(o);
+  s.action_taken(StartupAction::kEnableDrives, 0);
+  EXPECT_EQ(s.next(o), StartupAction::kWait);
+  o.pose_and_reference = true;
+  o.now_ns = 100 * kMs;
+  EXPECT_EQ(s.next(o), StartupAction::kWait);
+  o.now_ns = 400 * kMs;
+  o.pose_and_reference = false;  // a gap in the frames
+  EXPECT_EQ(s.next(o), StartupAction::kWait);
+  o.pose_and_reference = true;
+  o.now_ns = 700 * kMs;
+  EXPECT_EQ(s.next(o), StartupAction::kWait) << "steady since 0.7 s, not since 0.1 s";
+  o.now_ns = 1150 * kMs;
+  EXPECT_EQ(s.next(o), StartupAction::kWait);
+  o.now_ns = 1200 * kMs;
+  EXPECT_EQ(s.next(o), StartupAction::kEnableControl);
+  StartupSequence never;
+  StartupObservation n = o;
+  n.now_ns = 0;
+  never.next(n);
+  never.action_taken(StartupAction::kRunSelfTest, 0);
+  never.self_test_done(true, "");
+  never.next(n);
+  never.action_taken(StartupAction::kEnableDrives, 0);
+  for (int64_t t = 0; t <= 11'000; t += 400) {  // fresh 0.4 s, then a gap, over and over
+    n.now_ns = t * kMs;
+    n.pose_and_reference = (t / 400) % 2 == 0;
+    const auto a = never.next(n);
+    ASSERT_NE(a, StartupAction::kEnableControl) << t;
+    if (a == StartupAction::kFailed) {
+      EXPECT_STREQ(never.failure(), "no steady pose or no reference");
+      return;
+    }
+  }
+  FAIL() << "an unsteady pose never failed the start-up";
 }
 
 }  // namespace
