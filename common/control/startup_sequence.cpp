@@ -62,12 +62,11 @@ StartupAction StartupSequence::next(const StartupObservation& o) {
       }
       return in_stage_s > t_.drives_s ? fail("the drives did not all reach operation enabled") : StartupAction::kWait;
     case Stage::kPose:
-      if (!o.pose_and_reference) {
-        pose_since_ns_ = -1;
-        return in_stage_s > t_.pose_s ? fail("no steady pose or no reference") : StartupAction::kWait;
-      }
-      if (pose_since_ns_ < 0) pose_since_ns_ = o.now_ns;
-      if (static_cast<double>(o.now_ns - pose_since_ns_) * 1e-9 >= t_.pose_steady_s) return StartupAction::kEnableControl;
+      // Steady: pose and reference fresh without a break for pose_steady_s; a break starts the wait again.
+      if (!o.pose_and_reference) pose_since_ns_ = -1;
+      else if (pose_since_ns_ < 0) pose_since_ns_ = o.now_ns;
+      if (pose_since_ns_ >= 0 && static_cast<double>(o.now_ns - pose_since_ns_) * 1e-9 >= t_.pose_steady_s)
+        return StartupAction::kEnableControl;
       return in_stage_s > t_.pose_s ? fail("no steady pose or no reference") : StartupAction::kWait;
     case Stage::kLiftOff:
       if (o.levitating) {

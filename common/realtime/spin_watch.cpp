@@ -31,7 +31,7 @@ bool read_thread_usage(pid_t tid, ThreadUsage& out) {
 
 std::vector<SpinWatch::Spinning> SpinWatch::update(int64_t now_ns, const std::vector<ThreadUsage>& threads) {
   std::vector<Spinning> found;
-  if (window_start_ns_ >= 0 && now_ns - window_start_ns_ < kWindowNs) return found;
+  if (!due(now_ns)) return found;
   std::vector<Seen> next;
   next.reserve(threads.size());
   for (const ThreadUsage& now : threads) {

@@ -38,6 +38,8 @@ class SpinWatch {
     uint64_t switches = 0;     // voluntary waits in the window
   };
 
+  // Whether a window has closed: the time to read the threads' usage and call update().
+  bool due(int64_t now_ns) const { return window_start_ns_ < 0 || now_ns - window_start_ns_ >= kWindowNs; }
   // With the watched threads' usage now; returns the threads found spinning over the window that just closed
   // (each once: a thread is reported again only after it blocked in a later window). Empty until a window closed.
   std::vector<Spinning> update(int64_t now_ns, const std::vector<ThreadUsage>& threads);

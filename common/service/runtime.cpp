@@ -117,7 +117,6 @@ struct Runtime::Impl {
   int64_t next_steps_log_ns = 0;
   int64_t next_monitor_placement_ns = 0;
   mf::realtime::SpinWatch spin_watch;
-  int64_t next_spin_check_ns = 0;
   bool monitor_refusal_logged = false;
   int64_t next_prefault_ns = 0;
   bool prefault_logged = false;
@@ -170,14 +169,13 @@ void keep_cores_awake(Runtime::Impl& impl) {
   }
 }
 
-// Twice a second, from the start: a DDS transport thread that spins (common/realtime/spin_watch.hpp) is put to
+// Every SpinWatch window (2 s), from the start: a DDS transport thread that spins (common/realtime/spin_watch.hpp) is put to
 // SCHED_IDLE, where it runs only when its CPU has nothing else to run, and said as an error. The other transport
 // threads of every service on the host get their CPU back (measured: `ctl ping` unanswered beside the spin before,
 // answered after; transport_spin_test); what comes on that thread's port is lost.
 void stop_spinning_transport(Runtime& rt, Runtime::Impl& impl) {
   const int64_t now = mf::dds::monotonic_ns();
-  if (now < impl.next_spin_check_ns) return;
-  impl.next_spin_check_ns = now + 500'000'000;
+  if (!impl.spin_watch.due(now)) return;  // /proc read only when a window closes
   std::vector<mf::realtime::ThreadUsage> usage;
   for (const pid_t tid : mf::realtime::ThreadPolicy::instance().threads_of(mf::realtime::ThreadClass::kTransport)) {
     mf::realtime::ThreadUsage u;
