@@ -24,6 +24,26 @@ std::string event_text(const SoakReport& r, const SoakEvent& e) {
   return t;
 }
 
+// The pose gaps over the limit, each with the time the host held the real-time core in it.
+std::string pose_gap_text(const SoakReport& r) {
+  double longest_core_stall = 0;
+  int64_t longest_at = 0;
+  for (const auto& c : r.core_stalls)
+    if (c.length_ms > longest_core_stall) longest_core_stall = c.length_ms, longest_at = c.at_ns;
+  std::string t = fmt::format("the real-time cores themselves: {}: held from every thread of the stack (by the host "
+                              "or the kernel) {} times 0.5 ms or more{}\n",
+                              r.core_witness, r.core_stall_count,
+                              r.core_stall_count ? fmt::format(", at most {:.1f} ms (at {})", longest_core_stall,
+                                                               clock_text(longest_at)) : "");
+  t += fmt::format("pose gaps over {:.0f} ms (each second's longest): {}; less the time the host held the real-time "
+                   "core in them, the longest is {:.1f} ms{}\n",
+                   kPoseGapLimitMs, r.pose_gaps.size(), r.longest_pose_gap_of_the_stack_ms(),
+                   r.longest_pose_gap_of_the_stack_ms() > kPoseGapLimitMs ? " (over the limit: the stack's own)" : "");
+  for (const auto& g : r.pose_gaps)
+    t += fmt::format("  {} {:.1f} ms, the host's share {:.1f} ms\n", clock_text(g.at_ns), g.gap_ms, r.host_share_ms(g));
+  return t;
+}
+
 constexpr size_t kStallsListed = 20;
 constexpr double kStallListedMs = 10;
 
@@ -81,11 +101,35 @@ nlohmann::json SoakReport::to_json() const {
                {"max_late_at_ns", host.max_late_at_ns}, {"late_over_5ms", host.late_over_5ms},
                {"stalls", nlohmann::json::array()}};
   for (const auto& s : host.stalls) j["host"]["stalls"].push_back({{"at_ns", s.at_ns}, {"late_ms", s.late_ms}});
+  j["pose_gaps"] = nlohmann::json::array();
+  for (const auto& g : pose_gaps)
+    j["pose_gaps"].push_back({{"at_ns", g.at_ns}, {"gap_ms", g.gap_ms}, {"host_share_ms", host_share_ms(g)}});
+  j["longest_pose_gap_of_the_stack_ms"] = longest_pose_gap_of_the_stack_ms();
+  j["core_witness"] = core_witness;
+  j["core_stall_count"] = core_stall_count;
+  j["core_stalls"] = nlohmann::json::array();
+  for (const auto& c : core_stalls)
+    j["core_stalls"].push_back({{"cpu", c.cpu}, {"at_ns", c.at_ns}, {"length_ms", c.length_ms}});
   for (const auto& m : memory)
     j["memory"].push_back({{"instance", m.instance}, {"levitating_kb", m.levitating_kb}, {"settled_kb", m.settled_kb},
                            {"end_kb", m.end_kb}, {"gone", m.gone}, {"cpu_percent", m.cpu_percent},
                            {"realtime_cpu_percent", m.realtime_cpu_percent}});
   return j;
+}
+double SoakReport::host_share_ms(const SoakPoseGap& g) const {
+  const int64_t gap_start = g.at_ns - static_cast<int64_t>(g.gap_ms * 1e6) - 1'000'000, gap_end = g.at_ns + 1'000'000;
+  int64_t held = 0;
+  for (const auto& c : core_stalls) {
+    const int64_t start = c.at_ns - static_cast<int64_t>(c.length_ms * 1e6);
+    held += std::max<int64_t>(0, std::min(gap_end, c.at_ns) - std::max(gap_start, start));
+  }
+  return std::min(g.gap_ms, static_cast<double>(held) * 1e-6);
+}
+
+double SoakReport::longest_pose_gap_of_the_stack_ms() const {
+  double longest = 0;
+  for (const auto& g : pose_gaps) longest = std::max(longest, g.gap_ms - host_share_ms(g));
+  return longest;
 }
 
 std::string SoakReport::to_text() const {
@@ -116,6 +160,7 @@ std::string SoakReport::to_text() const {
     for (const auto& s : longest) t += fmt::format(" {} {:.1f} ms,", clock_text(s.at_ns), s.late_ms);
     t.back() = '\n';
   }
+  t += pose_gap_text(*this);
   t += "resident memory, kB (levitating / after the first minute / end), and CPU (% of one core, real-time part):\n";
   double cpu = 0, realtime = 0;
   for (const auto& m : memory) {

@@ -46,6 +46,21 @@ struct SoakHost {
   std::vector<SoakStall> stalls;  // each wake-up 5 ms or more late, oldest first
 };
 
+// A second's longest pose gap of a controller, from its loop report, when over kPoseGapLimitMs.
+inline constexpr double kPoseGapLimitMs = 3.0;  // issue 17: through diagnostics, the pose gap stays <= 3 ms
+struct SoakPoseGap {
+  int64_t at_ns = 0;  // CLOCK_REALTIME when the gap ended
+  double gap_ms = 0;
+};
+
+// A time a real-time core was held from every thread of the stack: a witness at SCHED_FIFO 99 on it woke late
+// (common/realtime/host_stall_probe.hpp), so the host held the vCPU, or an interrupt or the kernel the core.
+struct SoakCoreStall {
+  int cpu = -1;
+  int64_t at_ns = 0;  // CLOCK_REALTIME when the core came back
+  double length_ms = 0;
+};
+
 struct SoakEvent {
   int64_t at_ns = 0;  // CLOCK_REALTIME when it was raised; 0: not known
   std::string text;
@@ -63,6 +78,16 @@ struct SoakReport {
   std::vector<SoakLoop> loops;
   std::vector<SoakMemory> memory;
   SoakHost host;
+  std::vector<SoakPoseGap> pose_gaps;      // over kPoseGapLimitMs, oldest first
+  std::string core_witness;                // "a witness thread SCHED_FIFO 99 on CPU 1, above the loops"
+  std::vector<SoakCoreStall> core_stalls;  // oldest first
+  uint64_t core_stall_count = 0;           // all it saw, kept or not
+
+  // How much of a pose gap the host held a real-time core (its core stalls' overlap with the gap, plus 1 ms on
+  // either side for the pipeline from the plant to the controller), ms.
+  double host_share_ms(const SoakPoseGap& g) const;
+  // The longest pose gap less the host's share in it: what the stack itself let the pose go without.
+  double longest_pose_gap_of_the_stack_ms() const;
 
   // The host's longest stall from 1 s before `at_ns` to 100 ms after (a shut-off it caused is raised within a
   // few cycles of the host's return); nullptr if the witness saw none 5 ms or longer.

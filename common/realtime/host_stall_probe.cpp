@@ -27,7 +27,7 @@ int quiet_cpu() {
 
 }  // namespace
 
-HostStallProbe::HostStallProbe() : thread_([this] { run(); }) {
+HostStallProbe::HostStallProbe(const HostStallProbeOptions& options) : options_(options), thread_([this] { run(); }) {
   while (!placed_.load()) std::this_thread::yield();
 }
 
@@ -37,15 +37,15 @@ HostStallProbe::~HostStallProbe() {
 }
 
 void HostStallProbe::run() {
-  const int cpu = quiet_cpu();
+  const int cpu = options_.cpu >= 0 ? options_.cpu : quiet_cpu();
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
   const bool pinned = pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
   sched_param p{};
-  p.sched_priority = kPriority;
+  p.sched_priority = options_.priority;
   const bool fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
-  placement_ = std::string(fifo ? "SCHED_FIFO " + std::to_string(kPriority) : "normal scheduling (no real-time permission)") +
+  placement_ = std::string(fifo ? "SCHED_FIFO " + std::to_string(options_.priority) : "normal scheduling (no real-time permission)") +
                (pinned ? " on CPU " + std::to_string(cpu) : " on any CPU") +
                (!pinned ? "" : !carries_loops(cpu) ? ", beside no loop" : fifo ? ", above the loops" : ", among the loops");
   placed_ = true;
@@ -54,14 +54,12 @@ void HostStallProbe::run() {
     timer.wait_next();
     const int64_t late = timer.lateness_ns();
     wakeups_.fetch_add(1, std::memory_order_relaxed);
-    if (late < 5'000'000 && late <= max_late_ns_.load(std::memory_order_relaxed)) continue;
+    if (late < 5'000'000 && late < options_.keep_from_ns && late <= max_late_ns_.load(std::memory_order_relaxed)) continue;
     timespec wall{};
     clock_gettime(CLOCK_REALTIME, &wall);
     const int64_t at_ns = static_cast<int64_t>(wall.tv_sec) * 1'000'000'000 + wall.tv_nsec;
-    if (late >= 5'000'000) {
-      late_over_5ms_.fetch_add(1, std::memory_order_relaxed);
-      keep(at_ns, late);
-    }
+    if (late >= 5'000'000) late_over_5ms_.fetch_add(1, std::memory_order_relaxed);
+    if (late >= options_.keep_from_ns) keep(at_ns, late);
     if (late > max_late_ns_.load(std::memory_order_relaxed)) {
       max_late_ns_.store(late, std::memory_order_relaxed);
       max_late_at_ns_.store(at_ns, std::memory_order_relaxed);

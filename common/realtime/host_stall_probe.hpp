@@ -25,14 +25,23 @@ struct HostStallSnapshot {
   int64_t max_late_at_ns = 0;   // CLOCK_REALTIME of that wake-up; 0: none yet
   uint64_t late_over_5ms = 0;   // wake-ups 5 ms or more late
   std::string placement;        // "SCHED_FIFO 90 on CPU 0, beside no loop", or why it got less
-  std::vector<HostStall> stalls;  // the wake-ups 5 ms or more late, oldest first (the last kKeptStalls)
+  std::vector<HostStall> stalls;  // the wake-ups keep_from_ns or more late, oldest first (the last kKeptStalls)
+};
+
+// Where a witness runs and what it keeps. The default: the host's witness, beside the loops. On a loops' core at
+// SCHED_FIFO 99 (above the loops and everything of the stack), it is late only when the core was held from every
+// thread of the guest: by the host (a vCPU held), an interrupt, or a kernel section that cannot be preempted.
+struct HostStallProbeOptions {
+  int cpu = -1;                        // -1: the first CPU that carries no loop
+  int priority = 90;                   // above kRealtimePriority: nothing of the stack preempts it
+  int64_t keep_from_ns = 5'000'000;    // the wake-ups at least this late are kept as stalls
 };
 
 class HostStallProbe {
  public:
-  static constexpr int kPriority = 90;  // above kRealtimePriority: nothing of the stack preempts it
+  static constexpr int kPriority = 90;
   static constexpr int kKeptStalls = 512;
-  HostStallProbe();                      // starts the thread
+  explicit HostStallProbe(const HostStallProbeOptions& options = {});  // starts the thread
   ~HostStallProbe();
   HostStallProbe(const HostStallProbe&) = delete;
   HostStallProbe& operator=(const HostStallProbe&) = delete;
@@ -48,6 +57,7 @@ class HostStallProbe {
   mutable std::mutex stalls_mutex_;
   std::array<HostStall, kKeptStalls> stalls_{};
   uint64_t stalls_kept_ = 0;
+  HostStallProbeOptions options_;
   std::string placement_;
   std::atomic<bool> placed_{false};
   std::thread thread_;

@@ -37,7 +37,23 @@ class LoopStats {
   }
   // The loop went `gap_ns` without a new input before this one.
   void record_input_gap(int64_t gap_ns) {
-    if (raise(max_gap_ns_, gap_ns)) max_gap_at_ns_.store(wall_now_ns(), std::memory_order_relaxed);
+    if (gap_ns <= window_gap_ns_.load(std::memory_order_relaxed) && gap_ns <= max_gap_ns_.load(std::memory_order_relaxed))
+      return;
+    const int64_t now = wall_now_ns();
+    if (raise(max_gap_ns_, gap_ns)) max_gap_at_ns_.store(now, std::memory_order_relaxed);
+    if (raise(window_gap_ns_, gap_ns)) window_gap_at_ns_.store(now, std::memory_order_relaxed);
+  }
+  // The longest input gap since the last call, and when (CLOCK_REALTIME) it ended; starts the next window. One
+  // reader only (the service's report, once a second): a gap recorded during the call may land in either window.
+  struct WindowGap {
+    int64_t gap_ns = 0;
+    int64_t at_ns = 0;
+  };
+  WindowGap take_window_gap() {
+    WindowGap g;
+    g.at_ns = window_gap_at_ns_.load(std::memory_order_relaxed);
+    g.gap_ns = window_gap_ns_.exchange(0, std::memory_order_relaxed);
+    return g;
   }
 
   // Counts since start; `since` (an earlier snapshot's counts, from counts()) gives the window after it.
@@ -105,6 +121,8 @@ class LoopStats {
   std::atomic<int64_t> max_gap_ns_{0};
   std::atomic<int64_t> max_at_ns_{0};
   std::atomic<int64_t> max_gap_at_ns_{0};
+  std::atomic<int64_t> window_gap_ns_{0};
+  std::atomic<int64_t> window_gap_at_ns_{0};
 };
 
 }  // namespace mf::realtime

@@ -250,6 +250,9 @@ void report_loops(Runtime::Impl& impl, const std::string& instance) {
     r.lateness_max_at_ns(all.lateness_max_at_ns);
     r.longest_input_gap_at_ns(all.longest_input_gap_at_ns);
     r.rss_kb(rss);
+    const auto gap = loop->stats.take_window_gap();
+    r.window_longest_input_gap_ms(static_cast<float>(static_cast<double>(gap.gap_ns) * 1e-6));
+    r.window_longest_input_gap_at_ns(gap.gap_ns ? gap.at_ns : 0);
     impl.loop_writer->write(r);
   }
 }

@@ -90,6 +90,7 @@ inline void fill(mf::msg::LoopReport& s, int k) {
   s.lateness_p50_us(42.f); s.lateness_p99_us(180.f); s.lateness_max_us(2500.f); s.window_p50_us(40.f);
   s.window_p99_us(170.f); s.longest_input_gap_ms(3.f); s.lateness_max_at_ns(1'700'000'000'000'000'000 + k);
   s.longest_input_gap_at_ns(1'700'000'000'000'000'777 + k); s.rss_kb(30000 + k);
+  s.window_longest_input_gap_ms(2.5f); s.window_longest_input_gap_at_ns(1'700'000'000'000'000'555 + k);
 }
 inline void fill(mf::msg::InstallationInfo& s, int k) {
   s.name("magfloor-camera"); s.description("768 coils"); s.domain_id(7); s.section_count(8); s.coil_count(768);

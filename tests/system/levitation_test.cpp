@@ -55,6 +55,7 @@ class Levitation : public ::testing::Test {
     mf::dds::ParticipantOptions o;
     o.domain_id = test_domain_id();
     o.name = "test/levitation";
+    o.tool = true;  // an observer at normal priority shares no memory with the loops (tools/soak/main.cpp says why)
     participant_ = std::make_unique<mf::dds::Participant>(o);
     truth_ = std::make_unique<mf::dds::Reader<mf::msg::SimTruthPubSubType>>(*participant_, mf::dds::kSimTruthTopic);
     status_ = std::make_unique<mf::dds::Reader<mf::msg::ControllerStatusPubSubType>>(*participant_,

@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "common/config/loader.hpp"
 #include "common/dds/clock.hpp"
@@ -41,6 +42,9 @@ namespace fs = std::filesystem;
 
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
+
+constexpr int kCoreWitnessPriority = 99;
+constexpr int64_t kCoreStallNs = 500'000;  // a loops' core held this long is kept as a stall
 
 struct Options {
   std::string installation = "prototype64-camera";
@@ -82,14 +86,18 @@ ToolRun run_tool(const std::vector<std::string>& argv, std::chrono::seconds time
 
 class Soak {
  public:
-  Soak(const Options& o, const std::string& installation_file)
+  Soak(const Options& o, const std::string& installation_file, const std::vector<int>& realtime_cpus)
       : o_(o),
         stack_({o.bin_dir + "/magfloor-launch", installation_file, o.domain, static_cast<uint16_t>(54000 + o.domain),
                 "/tmp/mf_soak_" + std::to_string(getpid()) + ".log", {}}),
         participant_(participant_options(o)),
         states_(participant_, mf::dds::kControllerStateTopic),
         events_(participant_, mf::dds::kEventsTopic),
-        loops_(participant_, mf::dds::kLoopReportTopic) {
+        loops_(participant_, mf::dds::kLoopReportTopic),
+        realtime_cpus_(realtime_cpus) {
+    for (int cpu : realtime_cpus_)
+      core_witnesses_.push_back(std::make_unique<mf::realtime::HostStallProbe>(
+          mf::realtime::HostStallProbeOptions{cpu, kCoreWitnessPriority, kCoreStallNs}));
     report_.installation = o.installation;
   }
 
@@ -130,6 +138,7 @@ class Soak {
         settled = true;
       }
       drain_events();
+      drain_pose_gaps();
       if (!stack_.running()) {
         report_.events.push_back({mf::dds::wall_ns(), "the installation stopped: " + stack_.output().substr(stack_.output().size() > 2000 ? stack_.output().size() - 2000 : 0)});
         break;
@@ -155,6 +164,7 @@ class Soak {
       }
     });
     collect_loops();
+    collect_core_stalls();
     drain_events();
     stack_.stop();
     std::fputs(report_.to_text().c_str(), stdout);
@@ -172,6 +182,11 @@ class Soak {
     mf::dds::ParticipantOptions p;
     p.domain_id = o.domain;
     p.name = "soak/" + std::to_string(getpid());
+    // An observer at normal priority, like the spy: were it a shared-memory peer, a service's transport thread
+    // pushing into its port would wait on the port's interprocess mutex while the soak's own listener, holding it,
+    // sat preempted on the loops' core, and a loop waiting on that transport thread would wait too (traced: camera-gw's
+    // datagram thread held 2.3 ms so, a 3.3 ms pose gap).
+    p.tool = true;
     return p;
   }
 
@@ -186,6 +201,7 @@ class Soak {
     const auto until = std::chrono::steady_clock::now() + timeout;
     mf::msg::ControllerState s;
     while (std::chrono::steady_clock::now() < until && !g_stop) {
+      drain_pose_gaps();  // the lift's own: a controller counts gaps from its lift on
       if (states_.wait_for_data(200ms))
         while (states_.take(s))
           if (s.levitating()) return true;
@@ -259,16 +275,38 @@ class Soak {
     }
   }
 
+  // Each controller's second with a pose gap over the limit, from the loop reports as they come.
+  void drain_pose_gaps() {
+    mf::msg::LoopReport r;
+    while (loops_.take(r)) {
+      newest_loops_[{r.instance().to_string(), r.loop().to_string()}] = r;
+      if (r.instance().to_string().rfind("controller/", 0) == 0 &&
+          r.window_longest_input_gap_ms() > mf::diagnostics::kPoseGapLimitMs)
+        report_.pose_gaps.push_back({r.window_longest_input_gap_at_ns(), r.window_longest_input_gap_ms()});
+    }
+  }
+
+  void collect_core_stalls() {
+    std::vector<std::string> placements;
+    for (size_t i = 0; i < core_witnesses_.size(); ++i) {
+      const auto s = core_witnesses_[i]->snapshot();
+      placements.push_back(s.placement);
+      report_.core_stall_count += s.stalls.size();
+      for (const auto& stall : s.stalls)
+        report_.core_stalls.push_back({realtime_cpus_[i], stall.at_ns, static_cast<double>(stall.late_ns) * 1e-6});
+    }
+    report_.core_witness = placements.empty() ? "no witness (no real-time core)"
+                                              : fmt::format("a witness thread {}", fmt::join(placements, "; "));
+  }
+
   // Every loop's newest report (each service writes one a second).
   void collect_loops() {
-    std::map<std::pair<std::string, std::string>, mf::msg::LoopReport> newest;
     const auto until = std::chrono::steady_clock::now() + 2500ms;
-    mf::msg::LoopReport r;
     while (std::chrono::steady_clock::now() < until) {
       loops_.wait_for_data(100ms);
-      while (loops_.take(r)) newest[{r.instance().to_string(), r.loop().to_string()}] = r;
+      drain_pose_gaps();
     }
-    for (const auto& [key, l] : newest) {
+    for (const auto& [key, l] : newest_loops_) {
       report_.loops.push_back({key.first, key.second, l.cycles(), l.overruns(), l.lateness_p50_us(), l.lateness_p99_us(),
                                l.lateness_max_us(), l.longest_input_gap_ms(), l.lateness_max_at_ns(),
                                l.longest_input_gap_at_ns()});
@@ -283,11 +321,16 @@ class Soak {
   mf::dds::Reader<mf::msg::ControllerStatePubSubType> states_;
   mf::dds::Reader<mf::msg::EventPubSubType> events_;
   mf::dds::Reader<mf::msg::LoopReportPubSubType> loops_;
+  std::map<std::pair<std::string, std::string>, mf::msg::LoopReport> newest_loops_;
   std::map<std::string, pid_t> pids_;
   std::map<std::string, mf::launch::ProcessSample> cpu_at_start_;
   int64_t cpu_start_ns_ = 0;
   mf::diagnostics::SoakReport report_;
   mf::realtime::HostStallProbe witness_;  // started with the soak, beside the stack it holds
+  // One on each loops' core, above everything of the stack: late only when the host or the kernel held the core,
+  // at a cost to the loops of one wake-up a millisecond (a few microseconds).
+  std::vector<int> realtime_cpus_;
+  std::vector<std::unique_ptr<mf::realtime::HostStallProbe>> core_witnesses_;
 };
 
 }  // namespace
@@ -317,7 +360,7 @@ int main(int argc, char** argv) {
     const auto cores = mf::launch::local_realtime_cores(mf::config::load_installation_file(file),
                                                         mf::realtime::affinity_of(0), std::getenv("MAGFLOOR_RT_CPUS"));
     setenv("MAGFLOOR_RT_CPUS", cores.cpus.c_str(), 1);
-    Soak soak(o, file);
+    Soak soak(o, file, mf::realtime::parse_cpu_list(cores.cpus));
     return soak.run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "magfloor-soak: %s\n", e.what());

@@ -88,5 +88,43 @@ TEST(SoakReport, TiesAShutOffToTheHostStallJustBeforeIt) {
   EXPECT_EQ(j["host"]["stalls"].size(), 3u);
 }
 
+// A pose gap is the stack's less the time the host held the real-time core in it: a 5.1 ms gap with 3.3 ms of it
+// held is 1.8 ms of the stack's; a 4.2 ms gap with no stall near is all the stack's, over the limit.
+TEST(SoakReport, APoseGapLessTheTimeTheHostHeldTheCoreIsTheStacks) {
+  auto r = quiet();
+  const int64_t t0 = 1'797'320'384'000'000'000;
+  r.core_witness = "a witness thread SCHED_FIFO 99 on CPU 1, above the loops";
+  r.pose_gaps = {{t0, 5.1}, {t0 + 30'000'000'000, 2.9 + 0.4}};
+  r.core_stalls = {{1, t0 - 1'200'000, 3.3}, {1, t0 + 10'000'000'000, 20.0}};  // the second falls in no gap
+  r.core_stall_count = 2;
+  EXPECT_NEAR(r.host_share_ms(r.pose_gaps[0]), 3.3, 1e-6);
+  EXPECT_NEAR(r.host_share_ms(r.pose_gaps[1]), 0, 1e-9);
+  EXPECT_NEAR(r.longest_pose_gap_of_the_stack_ms(), 3.3, 1e-6);  // the second, all the stack's
+  std::string t = r.to_text();
+  EXPECT_NE(t.find("above the loops: held from every thread of the stack (by the host or the kernel) 2 times 0.5 ms "
+                   "or more, at most 20.0 ms"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("pose gaps over 3 ms (each second's longest): 2; less the time the host held the real-time core "
+                   "in them, the longest is 3.3 ms (over the limit: the stack's own)"), std::string::npos) << t;
+  EXPECT_NE(t.find("5.1 ms, the host's share 3.3 ms"), std::string::npos) << t;
+  r.pose_gaps.pop_back();
+  EXPECT_NEAR(r.longest_pose_gap_of_the_stack_ms(), 1.8, 1e-6);
+  t = r.to_text();
+  EXPECT_EQ(t.find("over the limit"), std::string::npos) << t;
+  const auto j = r.to_json();
+  EXPECT_NEAR(j["pose_gaps"][0]["host_share_ms"].get<double>(), 3.3, 1e-6);
+  EXPECT_EQ(j["core_stalls"].size(), 2u);
+  EXPECT_TRUE(r.failures().empty()) << "a pose gap is reported, not failed";
+}
+
+// A stall that only touches a gap's edge gives it only what overlaps (1 ms of slack on either side).
+TEST(SoakReport, OnlyTheOverlapOfAStallCountsToAGap) {
+  auto r = quiet();
+  const int64_t t0 = 1'797'320'384'000'000'000;
+  r.pose_gaps = {{t0, 4.0}};                       // from t0 - 4 ms to t0
+  r.core_stalls = {{1, t0 - 4'500'000, 2.0}};      // from t0 - 6.5 ms to t0 - 4.5 ms: 0.5 ms within the slack
+  EXPECT_NEAR(r.host_share_ms(r.pose_gaps[0]), 0.5, 1e-6);
+}
+
 }  // namespace
 }  // namespace mf::diagnostics

@@ -58,6 +58,22 @@ TEST(LoopStats, PercentilesAndTheMaximumOverAllAndOverAWindow) {
   EXPECT_NEAR(stats.snapshot(stats.counts()).longest_input_gap_ms, 7, 1e-9);
 }
 
+TEST(LoopStats, EachWindowKeepsItsOwnLongestInputGapAndWhenItEnded) {
+  LoopStats stats;
+  stats.record_input_gap(2 * kMs);
+  stats.record_input_gap(5 * kMs);
+  stats.record_input_gap(1 * kMs);
+  const auto first = stats.take_window_gap();
+  EXPECT_EQ(first.gap_ns, 5 * kMs);
+  EXPECT_GT(first.at_ns, 0);
+  stats.record_input_gap(3 * kMs);  // shorter than the run's longest, the longest of its own window
+  const auto second = stats.take_window_gap();
+  EXPECT_EQ(second.gap_ns, 3 * kMs);
+  EXPECT_GE(second.at_ns, first.at_ns);
+  EXPECT_EQ(stats.take_window_gap().gap_ns, 0);  // nothing since
+  EXPECT_NEAR(stats.snapshot(stats.counts()).longest_input_gap_ms, 5, 1e-9);
+}
+
 TEST(LoopStats, BinsCoverAMillisecondFinelyAndTwoHundredCoarsely) {
   EXPECT_EQ(LoopStats::bin_of(0), 0);
   EXPECT_EQ(LoopStats::bin_of(999'999), LoopStats::kFineBins - 1);
