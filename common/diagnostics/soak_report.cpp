@@ -32,8 +32,8 @@ std::string pose_gap_text(const SoakReport& r) {
     if (c.length_ms > longest_core_stall) longest_core_stall = c.length_ms, longest_at = c.at_ns;
   std::string t = fmt::format("the real-time cores themselves: {}: held from every thread of the stack (by the host "
                               "or the kernel) {} times 0.5 ms or more{}\n",
-                              r.core_witness, r.core_stall_count,
-                              r.core_stall_count ? fmt::format(", at most {:.1f} ms (at {})", longest_core_stall,
+                              r.core_witness, r.core_stalls.size(),
+                              !r.core_stalls.empty() ? fmt::format(", at most {:.1f} ms (at {})", longest_core_stall,
                                                                clock_text(longest_at)) : "");
   t += fmt::format("pose gaps over {:.0f} ms (each second's longest): {}; less the time the host held the real-time "
                    "core in them, the longest is {:.1f} ms{}\n",
@@ -106,7 +106,7 @@ nlohmann::json SoakReport::to_json() const {
     j["pose_gaps"].push_back({{"at_ns", g.at_ns}, {"gap_ms", g.gap_ms}, {"host_share_ms", host_share_ms(g)}});
   j["longest_pose_gap_of_the_stack_ms"] = longest_pose_gap_of_the_stack_ms();
   j["core_witness"] = core_witness;
-  j["core_stall_count"] = core_stall_count;
+  j["core_stall_count"] = core_stalls.size();
   j["core_stalls"] = nlohmann::json::array();
   for (const auto& c : core_stalls)
     j["core_stalls"].push_back({{"cpu", c.cpu}, {"at_ns", c.at_ns}, {"length_ms", c.length_ms}});

@@ -80,8 +80,7 @@ struct SoakReport {
   SoakHost host;
   std::vector<SoakPoseGap> pose_gaps;      // over kPoseGapLimitMs, oldest first
   std::string core_witness;                // "a witness thread SCHED_FIFO 99 on CPU 1, above the loops"
-  std::vector<SoakCoreStall> core_stalls;  // oldest first
-  uint64_t core_stall_count = 0;           // all it saw, kept or not
+  std::vector<SoakCoreStall> core_stalls;  // oldest first (each witness's last kKeptStalls)
 
   // How much of a pose gap the host held a real-time core (its core stalls' overlap with the gap, plus 1 ms on
   // either side for the pipeline from the plant to the controller), ms.

@@ -39,7 +39,6 @@ struct HostStallProbeOptions {
 
 class HostStallProbe {
  public:
-  static constexpr int kPriority = 90;
   static constexpr int kKeptStalls = 4096;  // a loops' core's witness keeps ~500 an hour (0.5 ms and up)
   explicit HostStallProbe(const HostStallProbeOptions& options = {});  // starts the thread
   ~HostStallProbe();

@@ -138,7 +138,7 @@ class Soak {
         settled = true;
       }
       drain_events();
-      drain_pose_gaps();
+      drain_loop_reports();
       if (!stack_.running()) {
         report_.events.push_back({mf::dds::wall_ns(), "the installation stopped: " + stack_.output().substr(stack_.output().size() > 2000 ? stack_.output().size() - 2000 : 0)});
         break;
@@ -201,7 +201,7 @@ class Soak {
     const auto until = std::chrono::steady_clock::now() + timeout;
     mf::msg::ControllerState s;
     while (std::chrono::steady_clock::now() < until && !g_stop) {
-      drain_pose_gaps();  // the lift's own: a controller counts gaps from its lift on
+      drain_loop_reports();  // the lift's own: a controller counts gaps from its lift on
       if (states_.wait_for_data(200ms))
         while (states_.take(s))
           if (s.levitating()) return true;
@@ -275,8 +275,8 @@ class Soak {
     }
   }
 
-  // Each controller's second with a pose gap over the limit, from the loop reports as they come.
-  void drain_pose_gaps() {
+  // Every loop's newest report, and each controller's second with a pose gap over the limit, as they come.
+  void drain_loop_reports() {
     mf::msg::LoopReport r;
     while (loops_.take(r)) {
       newest_loops_[{r.instance().to_string(), r.loop().to_string()}] = r;
@@ -291,7 +291,6 @@ class Soak {
     for (size_t i = 0; i < core_witnesses_.size(); ++i) {
       const auto s = core_witnesses_[i]->snapshot();
       placements.push_back(s.placement);
-      report_.core_stall_count += s.stalls.size();
       for (const auto& stall : s.stalls)
         report_.core_stalls.push_back({realtime_cpus_[i], stall.at_ns, static_cast<double>(stall.late_ns) * 1e-6});
     }
@@ -304,7 +303,7 @@ class Soak {
     const auto until = std::chrono::steady_clock::now() + 2500ms;
     while (std::chrono::steady_clock::now() < until) {
       loops_.wait_for_data(100ms);
-      drain_pose_gaps();
+      drain_loop_reports();
     }
     for (const auto& [key, l] : newest_loops_) {
       report_.loops.push_back({key.first, key.second, l.cycles(), l.overruns(), l.lateness_p50_us(), l.lateness_p99_us(),

@@ -96,7 +96,6 @@ TEST(SoakReport, APoseGapLessTheTimeTheHostHeldTheCoreIsTheStacks) {
   r.core_witness = "a witness thread SCHED_FIFO 99 on CPU 1, above the loops";
   r.pose_gaps = {{t0, 5.1}, {t0 + 30'000'000'000, 2.9 + 0.4}};
   r.core_stalls = {{1, t0 - 1'200'000, 3.3}, {1, t0 + 10'000'000'000, 20.0}};  // the second falls in no gap
-  r.core_stall_count = 2;
   EXPECT_NEAR(r.host_share_ms(r.pose_gaps[0]), 3.3, 1e-6);
   EXPECT_NEAR(r.host_share_ms(r.pose_gaps[1]), 0, 1e-9);
   EXPECT_NEAR(r.longest_pose_gap_of_the_stack_ms(), 3.3, 1e-6);  // the second, all the stack's
