@@ -118,12 +118,20 @@ nlohmann::json SoakReport::to_json() const {
 }
 double SoakReport::host_share_ms(const SoakPoseGap& g) const {
   const int64_t gap_start = g.at_ns - static_cast<int64_t>(g.gap_ms * 1e6) - 1'000'000, gap_end = g.at_ns + 1'000'000;
-  int64_t held = 0;
+  // The stalls clipped to the gap, as a union: two loops' cores held at the same instant are one hold, not two.
+  std::vector<std::pair<int64_t, int64_t>> held;
   for (const auto& c : core_stalls) {
-    const int64_t start = c.at_ns - static_cast<int64_t>(c.length_ms * 1e6);
-    held += std::max<int64_t>(0, std::min(gap_end, c.at_ns) - std::max(gap_start, start));
+    const int64_t start = std::max(gap_start, c.at_ns - static_cast<int64_t>(c.length_ms * 1e6));
+    const int64_t end = std::min(gap_end, c.at_ns);
+    if (end > start) held.emplace_back(start, end);
   }
-  return std::min(g.gap_ms, static_cast<double>(held) * 1e-6);
+  std::sort(held.begin(), held.end());
+  int64_t total = 0, covered_to = gap_start;
+  for (const auto& [start, end] : held) {
+    total += std::max<int64_t>(0, end - std::max(start, covered_to));
+    covered_to = std::max(covered_to, end);
+  }
+  return std::min(g.gap_ms, static_cast<double>(total) * 1e-6);
 }
 
 double SoakReport::longest_pose_gap_of_the_stack_ms() const {

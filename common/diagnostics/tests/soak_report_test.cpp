@@ -125,5 +125,14 @@ TEST(SoakReport, OnlyTheOverlapOfAStallCountsToAGap) {
   EXPECT_NEAR(r.host_share_ms(r.pose_gaps[0]), 0.5, 1e-6);
 }
 
+// Both loops' cores of a two-core floor held by the same hold count once: the share is the time any core was held.
+TEST(SoakReport, TwoCoresHeldAtOnceAreOneHold) {
+  auto r = quiet();
+  const int64_t t0 = 1'797'320'384'000'000'000;
+  r.pose_gaps = {{t0, 6.0}};                                       // from t0 - 6 ms to t0
+  r.core_stalls = {{0, t0 - 1'000'000, 3.0}, {1, t0 - 500'000, 3.0}, {1, t0 - 4'500'000, 1.0}};
+  EXPECT_NEAR(r.host_share_ms(r.pose_gaps[0]), 4.5, 1e-6);         // t0-5.5..t0-4.5 and t0-4..t0-0.5
+}
+
 }  // namespace
 }  // namespace mf::diagnostics
