@@ -50,7 +50,9 @@ fdds::DataReaderQos make_tap_qos(dds::Participant& participant, const std::strin
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = options.history_depth;
   qos.resource_limits().max_samples_per_instance = options.history_depth;
-  qos.resource_limits().max_samples = -1;  // unlimited: a keyed topic keeps `depth` per instance
+  // Unlimited: a keyed topic keeps `depth` per instance, of every instance (Fast DDS's default stops at 10).
+  qos.resource_limits().max_samples = -1;
+  qos.resource_limits().max_instances = -1;
   qos.resource_limits().allocated_samples = std::min(options.history_depth, 100);
   qos.data_sharing().off();  // dynamic types are not bounded: no data sharing
   return qos;

@@ -9,7 +9,13 @@
      Each stream's deadline is in the topic table and is counted by its consumer's own loop. Their readers take
      them on the process's stream port, shared memory only (common/dds/participant.hpp): a reader that announced
      this profile's UDP locator too would be sent every sample twice. Data sharing cannot carry them: Fast DDS
-     2.9 turns it off for keyed types, and every stream is keyed. -->
+     2.9 turns it off for keyed types, and every stream is keyed.
+     Every keyed topic's profiles bound its instances (resourceLimitsQos): Fast DDS 2.9's default is 10, and a
+     reader past it drops each new instance's samples with only a log line ("History has reached the maximum number
+     of instances"): on a MagFloor (14 services) the supervisor lost the states of those past the tenth so, and the
+     soak most of the loop reports.
+     The bounds are the largest floor the stack is built to carry (256 movers, 1024 sections, 1024 service
+     instances, 4096 loops); Fast DDS makes an instance only when its first sample comes. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -88,7 +94,9 @@
 
     <!-- mf/sensor/camera: 1 kHz camera frames: latest only; 5 missed frames is a deadline miss -->
     <data_writer profile_name="mf.sensor.camera.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -99,7 +107,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.sensor.camera.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -109,7 +119,9 @@
     </data_reader>
     <!-- mf/sensor/laser: 500 Hz laser frames -->
     <data_writer profile_name="mf.sensor.laser.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -120,7 +132,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.sensor.laser.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -130,7 +144,9 @@
     </data_reader>
     <!-- mf/pose: fused pose at the sensor rate (1 kHz camera, 500 Hz laser) -->
     <data_writer profile_name="mf.pose.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -141,7 +157,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.pose.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -151,7 +169,9 @@
     </data_reader>
     <!-- mf/sim/truth: plant truth, for tests and the HMI -->
     <data_writer profile_name="mf.sim.truth.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -162,7 +182,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.sim.truth.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -172,7 +194,9 @@
     </data_reader>
     <!-- mf/reference: the planner's reference, every 1 kHz step while it changes, every 20 ms while it holds -->
     <data_writer profile_name="mf.reference.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -183,7 +207,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.reference.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -198,7 +224,9 @@
          for the default 3 s heartbeat period: measured, half the planner's starts refused a goal for want of it. -->
     <!-- mf/planner/state: the planner's mode and learning progress, on change -->
     <data_writer profile_name="mf.planner.state.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -210,7 +238,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.planner.state.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -221,7 +251,9 @@
     <!-- mf/coil_targets: 1 kHz targets per section; a missed deadline drives the section to 0 A. No liveliness here:
          with infinite liveliness Fast DDS filters the amplifiers' section filter on the writer side. -->
     <data_writer profile_name="mf.coil_targets.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1024</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -232,7 +264,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.coil_targets.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1024</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -242,7 +276,9 @@
     </data_reader>
     <!-- mf/coil_feedback: 1-2 kHz measured currents per section -->
     <data_writer profile_name="mf.coil_feedback.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1024</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -253,7 +289,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.coil_feedback.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1024</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -263,7 +301,9 @@
     </data_reader>
     <!-- mf/controller/status: 1 kHz controller status, for the HMI, the recorder and the spy -->
     <data_writer profile_name="mf.controller.status.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -274,7 +314,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.controller.status.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -287,7 +329,9 @@
          The targets' own deadline (amplifier.target_deadline_s) fails a section safe much sooner when the
          controller dies while it drives it; this is the second way, for a controller that stops without a word. -->
     <data_writer profile_name="mf.controller.state.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -300,7 +344,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.controller.state.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -401,7 +447,9 @@
          Each participant's liveliness goes to every other one: with the 16 of a MagFloor, a shorter period is
          hundreds of wake-ups a second on every host. -->
     <data_writer profile_name="mf.service.state.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1024</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -414,7 +462,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.service.state.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1024</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -425,7 +475,9 @@
     </data_reader>
     <!-- mf/service/loop: once a second per real-time loop, its lateness -->
     <data_writer profile_name="mf.service.loop.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>50000000</nanosec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -437,7 +489,9 @@
     </data_writer>
 
     <data_reader profile_name="mf.service.loop.reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>

@@ -12,7 +12,11 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
+#include "common/dds/writer.hpp"
+#include "coilsPubSubTypes.h"
+#include "systemPubSubTypes.h"
 #include "tests/support/process.hpp"
 
 namespace mf::testing {
@@ -74,6 +78,75 @@ TEST(TopicTable, EveryProfileIsInTheQosFile) {
       EXPECT_EQ(rq.deadline().period, eprosima::fastrtps::c_TimeInfinite) << t.name();
     }
   }
+}
+
+// The largest floor the profiles are built for, by key (deploy/qos/magfloor_qos.xml's header): Fast DDS 2.9's
+// default of 10 instances dropped a MagFloor's services past the tenth from every reader of their state.
+int instances_needed(const std::string& key) {
+  if (key == "mover_id" || key == "rig_id") return 256;
+  if (key == "section_id" || key == "instance") return 1024;
+  if (key == "instance, loop") return 4096;
+  ADD_FAILURE() << "no instance bound for the key '" << key << "'";
+  return 0;
+}
+
+TEST(TopicTable, KeyedTopicsKeepEveryInstanceOfTheLargestFloor) {
+  mf::dds::ParticipantOptions o;
+  o.domain_id = test_domain_id();
+  mf::dds::Participant p(o);
+  const auto table = load_table();
+  for (const auto& t : table.topic()) {
+    if (t.key().empty()) continue;
+    eprosima::fastdds::dds::DataWriterQos wq;
+    eprosima::fastdds::dds::DataReaderQos rq;
+    ASSERT_EQ(p.publisher()->get_datawriter_qos_from_profile(t.writer_profile(), wq), ReturnCode_t::RETCODE_OK);
+    ASSERT_EQ(p.subscriber()->get_datareader_qos_from_profile(t.reader_profile(), rq), ReturnCode_t::RETCODE_OK);
+    EXPECT_GE(wq.resource_limits().max_instances, instances_needed(t.key())) << t.writer_profile();
+    EXPECT_GE(rq.resource_limits().max_instances, instances_needed(t.key())) << t.reader_profile();
+    EXPECT_GE(rq.resource_limits().max_samples_per_instance, rq.history().depth) << t.reader_profile();
+  }
+}
+
+// Over DDS between two participants: a reader of each kind (reliable, and a best-effort stream) gets every one of
+// more instances than Fast DDS's default keeps.
+template <class PubSubT, class SetKey, class KeyOf>
+std::set<std::string> instances_received(const mf::dds::TopicSpec& spec, int instances, SetKey set_key, KeyOf key_of) {
+  mf::dds::ParticipantOptions wo, ro;
+  wo.domain_id = ro.domain_id = test_domain_id();
+  wo.name = "test/instances-writer";
+  ro.name = "test/instances-reader";
+  mf::dds::Participant writer_participant(wo), reader_participant(ro);
+  mf::dds::Writer<PubSubT> writer(writer_participant, spec);
+  mf::dds::Reader<PubSubT> reader(reader_participant, spec);
+  std::set<std::string> received;
+  typename PubSubT::type sample;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (static_cast<int>(received.size()) < instances && std::chrono::steady_clock::now() < until) {
+    if (writer.matched() > 0)  // a best-effort sample sent before the match is gone: each round sends all again
+      for (int i = 0; i < instances; ++i) {
+        set_key(sample, i);
+        writer.write(sample);
+      }
+    if (reader.wait_for_data(std::chrono::milliseconds(50)))
+      while (reader.take(sample)) received.insert(key_of(sample));
+  }
+  return received;
+}
+
+TEST(TopicTable, ReadersGetMoreInstancesThanFastDdsKeepsByDefault) {
+  constexpr int kInstances = 40;
+  const auto loops = instances_received<mf::msg::LoopReportPubSubType>(
+      mf::dds::kLoopReportTopic, kInstances,
+      [](mf::msg::LoopReport& r, int i) {
+        r.instance("amplifier/" + std::to_string(i / 2));
+        r.loop(i % 2 ? "fieldbus" : "feed");
+      },
+      [](const mf::msg::LoopReport& r) { return r.instance().to_string() + " " + r.loop().to_string(); });
+  EXPECT_EQ(loops.size(), static_cast<size_t>(kInstances));
+  const auto sections = instances_received<mf::msg::CoilFeedbackPubSubType>(
+      mf::dds::kCoilFeedbackTopic, kInstances, [](mf::msg::CoilFeedback& f, int i) { f.section_id(static_cast<uint16_t>(i)); },
+      [](const mf::msg::CoilFeedback& f) { return std::to_string(f.section_id()); });
+  EXPECT_EQ(sections.size(), static_cast<size_t>(kInstances));
 }
 
 TEST(TopicTable, DefaultParticipantProfileStaysOnThisHost) {
