@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/dds/clock.hpp"
+#include "common/realtime/thread_policy.hpp"
 
 namespace mf::dds {
 
@@ -26,22 +27,30 @@ struct Raised {
 };
 thread_local Raised t_raised;
 
+// The kernel's calls, on the calling thread (0), not pthread_{get,set}schedparam: glibc keeps what a thread last set
+// for itself and answers from that, blind to a placement another thread made since (ThreadPolicy::place).
 void raise_this_thread() {
   if (t_raised.raised) return;
   Raised r;
-  if (pthread_getschedparam(pthread_self(), &r.policy, &r.param) != 0) return;
+  r.policy = sched_getscheduler(0);
+  if (r.policy < 0 || sched_getparam(0, &r.param) != 0) return;
   if (r.policy == SCHED_FIFO && r.param.sched_priority >= kGateChangePriority) return;
   sched_param high{};
   high.sched_priority = kGateChangePriority;
-  if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &high) != 0) return;  // no permission: it runs as it was
+  if (sched_setscheduler(0, SCHED_FIFO, &high) != 0) return;  // no permission: it runs as it was
   r.raised = true;
   t_raised = r;
 }
 
+// What it had before close(), unless the thread policy placed it meanwhile: a service places its DDS threads as it
+// becomes active, while discovery may be in the middle of a change, and the scheduling saved before would undo the
+// placement (traced: an amplifier's discovery thread left at normal priority, starved by the loops for 20 ms while
+// holding what the section's receive thread needed; its targets 25 ms late, the section fail-safe).
 void restore_this_thread() {
   if (!t_raised.raised) return;
-  pthread_setschedparam(pthread_self(), t_raised.policy, &t_raised.param);
   t_raised.raised = false;
+  if (mf::realtime::ThreadPolicy::instance().reapply_own()) return;
+  sched_setscheduler(0, t_raised.policy, &t_raised.param);
 }
 
 // The gates this thread closed and has not opened again: only the thread that closed a gate opens it. A match callback

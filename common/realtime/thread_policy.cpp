@@ -203,6 +203,15 @@ Placement ThreadPolicy::place(pid_t tid, const std::string& name, ThreadClass th
   return p;
 }
 
+bool ThreadPolicy::reapply_own() {
+  const pid_t tid = own_tid();
+  std::lock_guard lock(mutex_);
+  const auto it = std::find_if(known_.begin(), known_.end(), [&](const Known& k) { return k.tid == tid; });
+  if (it == known_.end() || it->thread_class == ThreadClass::kKeepAwake) return false;
+  apply(tid, it->thread_class);
+  return true;
+}
+
 std::vector<pid_t> ThreadPolicy::threads_of(ThreadClass thread_class) const {
   std::lock_guard lock(mutex_);
   std::vector<pid_t> tids;

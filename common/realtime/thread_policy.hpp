@@ -82,6 +82,11 @@ class ThreadPolicy {
   void adopt(pid_t tid, const std::string& name, ThreadClass thread_class);
   // Another thread of this process (a DDS receive thread, found by its id).
   Placement place(pid_t tid, const std::string& name, ThreadClass thread_class);
+  // The calling thread's placement once more, if it has one (placed or entered; an adopted keep-awake spinner sets
+  // its own): for a thread that changed its own scheduling for a while and now gives it back (the filter gate's
+  // discovery thread), which must not give back what it had before a placement that came in between. False if the
+  // policy never placed it.
+  bool reapply_own();
 
   // Locks the process's memory as it is touched (mlockall with MCL_ONFAULT: the shared-memory mappings of a dozen
   // peers are not faulted in at once), keeps freed heap instead of returning it, and reports what it got. Once.

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <thread>
 
 #include "common/dds/clock.hpp"
+#include "common/realtime/thread_policy.hpp"
 
 namespace mf::dds {
 namespace {
@@ -99,18 +102,48 @@ TEST(FilterGate, AWriterThatKeepsFindingItClosedDoesNotHoldTheChangeUp) {
 
 TEST(FilterGate, TheChangingThreadRunsAboveTheLoopsUntilItOpensAGate) {
   FilterGate gate;
-  int policy = 0;
   sched_param before{}, during{}, after{};
-  pthread_getschedparam(pthread_self(), &policy, &before);
+  sched_getparam(0, &before);
   gate.close();
-  pthread_getschedparam(pthread_self(), &policy, &during);
-  const bool permitted = policy == SCHED_FIFO;
+  sched_getparam(0, &during);
+  const bool permitted = sched_getscheduler(0) == SCHED_FIFO;
   gate.open();
-  pthread_getschedparam(pthread_self(), &policy, &after);
+  sched_getparam(0, &after);
   if (permitted) {
     EXPECT_EQ(during.sched_priority, kGateChangePriority);
   }
   EXPECT_EQ(after.sched_priority, before.sched_priority);
+}
+
+// A service places its DDS threads as it becomes active, while discovery may be in the middle of a change: the
+// change's end keeps the placement rather than the scheduling the thread had before it (traced: an amplifier's
+// discovery thread left at normal priority so, starved by the loops, its section's targets 25 ms late).
+TEST(FilterGate, APlacementWhileTheGateIsClosedOutlastsTheChange) {
+  FilterGate gate;
+  std::atomic<pid_t> tid{0};
+  std::atomic<bool> placed{false};
+  int policy_after = -1;
+  sched_param after{};
+  std::thread discovery([&] {
+    sched_param normal{};
+    sched_setscheduler(0, SCHED_OTHER, &normal);  // as Fast DDS starts its threads
+    gate.close();
+    tid = static_cast<pid_t>(syscall(SYS_gettid));
+    while (!placed) std::this_thread::sleep_for(1ms);
+    gate.open();
+    policy_after = sched_getscheduler(0);
+    sched_getparam(0, &after);
+  });
+  while (tid == 0) std::this_thread::sleep_for(1ms);
+  const auto placement =
+      mf::realtime::ThreadPolicy::instance().place(tid, "test-transport", mf::realtime::ThreadClass::kTransport);
+  placed = true;
+  discovery.join();
+  EXPECT_EQ(policy_after, placement.realtime ? SCHED_FIFO : SCHED_OTHER);
+  EXPECT_EQ(after.sched_priority, placement.realtime ? placement.priority : 0);
+  if (mf::realtime::ThreadPolicy::instance().realtime_permitted()) {
+    EXPECT_TRUE(placement.realtime) << placement.text();
+  }
 }
 
 TEST(FilterGate, OnlyTheThreadThatClosedAGateOpensIt) {
