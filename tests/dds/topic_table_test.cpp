@@ -54,6 +54,16 @@ TEST(TopicTable, ListsExactlyTheTopicsTheCodeUses) {
   EXPECT_EQ(listed, used);
 }
 
+// The largest floor the profiles are built for, by key (deploy/qos/magfloor_qos.xml's header): Fast DDS 2.9's
+// default of 10 instances dropped a MagFloor's services past the tenth from every reader of their state.
+int instances_needed(const std::string& key) {
+  if (key == "mover_id" || key == "rig_id") return 256;
+  if (key == "section_id" || key == "instance") return 1024;
+  if (key == "instance, loop") return 4096;
+  ADD_FAILURE() << "no instance bound for the key '" << key << "'";
+  return 0;
+}
+
 TEST(TopicTable, EveryProfileIsInTheQosFile) {
   mf::dds::ParticipantOptions o;
   o.domain_id = test_domain_id();
@@ -77,33 +87,11 @@ TEST(TopicTable, EveryProfileIsInTheQosFile) {
       EXPECT_EQ(wq.deadline().period, eprosima::fastrtps::c_TimeInfinite) << t.name();
       EXPECT_EQ(rq.deadline().period, eprosima::fastrtps::c_TimeInfinite) << t.name();
     }
-  }
-}
-
-// The largest floor the profiles are built for, by key (deploy/qos/magfloor_qos.xml's header): Fast DDS 2.9's
-// default of 10 instances dropped a MagFloor's services past the tenth from every reader of their state.
-int instances_needed(const std::string& key) {
-  if (key == "mover_id" || key == "rig_id") return 256;
-  if (key == "section_id" || key == "instance") return 1024;
-  if (key == "instance, loop") return 4096;
-  ADD_FAILURE() << "no instance bound for the key '" << key << "'";
-  return 0;
-}
-
-TEST(TopicTable, KeyedTopicsKeepEveryInstanceOfTheLargestFloor) {
-  mf::dds::ParticipantOptions o;
-  o.domain_id = test_domain_id();
-  mf::dds::Participant p(o);
-  const auto table = load_table();
-  for (const auto& t : table.topic()) {
-    if (t.key().empty()) continue;
-    eprosima::fastdds::dds::DataWriterQos wq;
-    eprosima::fastdds::dds::DataReaderQos rq;
-    ASSERT_EQ(p.publisher()->get_datawriter_qos_from_profile(t.writer_profile(), wq), ReturnCode_t::RETCODE_OK);
-    ASSERT_EQ(p.subscriber()->get_datareader_qos_from_profile(t.reader_profile(), rq), ReturnCode_t::RETCODE_OK);
-    EXPECT_GE(wq.resource_limits().max_instances, instances_needed(t.key())) << t.writer_profile();
-    EXPECT_GE(rq.resource_limits().max_instances, instances_needed(t.key())) << t.reader_profile();
-    EXPECT_GE(rq.resource_limits().max_samples_per_instance, rq.history().depth) << t.reader_profile();
+    if (!t.key().empty()) {
+      EXPECT_GE(wq.resource_limits().max_instances, instances_needed(t.key())) << t.writer_profile();
+      EXPECT_GE(rq.resource_limits().max_instances, instances_needed(t.key())) << t.reader_profile();
+      EXPECT_GE(rq.resource_limits().max_samples_per_instance, rq.history().depth) << t.reader_profile();
+    }
   }
 }
 
