@@ -54,8 +54,9 @@ class VectorRamp {
       velocity_.setZero();
       return {position_, velocity_, true};
     }
-    if (std::abs(d_rem - v * ts_) < d_stop) {
-      // Decelerate one frame early (eq. A.9-A.10), against the current velocity; never past rest.
+    if (d_rem == 0 || std::abs(d_rem - v * ts_) < d_stop) {
+      // Decelerate one frame early (eq. A.9-A.10), against the current velocity; never past rest. Also on the goal
+      // while still moving too fast to snap: eq. A.4's direction to the goal (to_goal / d_rem) is undefined there.
       velocity_ = (v <= dv) ? Vec::Zero() : Vec(velocity_ - velocity_ / v * dv);
     } else if (std::abs(d_rem - 2 * v * ts_) > d_stop) {
       // Accelerate (eq. A.4-A.7) towards the speed v_max pointing at the goal; within a ts of it, take it.

@@ -86,6 +86,25 @@ TEST(VectorRamp, ShortMoveNeverReachesVmaxButStillLandsOnTheGoal) {
   EXPECT_LE(r.max_dv, 2.5 * 0.001 * (1 + 1e-9));
 }
 
+// A stop or a goal that puts the goal exactly where the ramp is while it moves at 1-2 steps' worth of acceleration
+// (a ts < |v| <= 2 a ts): eq. A.4's direction is 0/0 there, and the reference went NaN (found: a goal refused as
+// "not a finite number" after a stop, in a fresh clone's planner_service_test beside a busy process).
+TEST(VectorRamp, OnItsGoalWhileStillMovingItStaysFiniteAndComesBackToRest) {
+  Ramp2 r;
+  r.set_limits(0.3, 2.5, 0.001);
+  const Ramp2::Vec here(0.01, 0.02);
+  r.reset(here, Ramp2::Vec(0.0037, 0));
+  r.set_goal(here);
+  bool arrived = false;
+  for (int i = 0; i < 1000 && !arrived; ++i) {
+    const auto s = r.step();
+    ASSERT_TRUE(s.position.allFinite() && s.velocity.allFinite()) << "step " << i;
+    arrived = s.arrived;
+  }
+  EXPECT_TRUE(arrived);
+  EXPECT_NEAR((r.position() - here).norm(), 0, 1e-12);
+}
+
 TEST(VectorRamp, SingleAxisTurnsYawTwiceRound) {
   VectorRamp<1> yaw;
   const double w = 75 * M_PI / 180, a = 200 * M_PI / 180, ts = 0.001;  // §6.4: 75 deg/s, 200 deg/s^2
