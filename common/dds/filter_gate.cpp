@@ -1,7 +1,6 @@
 #include "common/dds/filter_gate.hpp"
 
 #include <chrono>
-#include <pthread.h>
 #include <sched.h>
 
 #include <array>

@@ -3,7 +3,6 @@
 #include "common/dds/filter_gate.hpp"
 
 #include <gtest/gtest.h>
-#include <pthread.h>
 #include <sched.h>
 #include <sys/syscall.h>
 #include <unistd.h>
