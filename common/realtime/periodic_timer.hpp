@@ -7,6 +7,8 @@
 // some 7).
 #include <time.h>
 
+#include <cerrno>
+
 #include <cstdint>
 
 namespace mf::realtime {
@@ -47,7 +49,9 @@ class PeriodicTimer {
       if (late_ns > period_ns_) anchor();
       return false;
     }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr);
+    // A signal's handler (a thread dump, common/service/thread_dump.hpp) ends the sleep early: it sleeps on.
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr) == EINTR) {
+    }
     clock_gettime(CLOCK_MONOTONIC, &now);
     lateness_ns_ = (now.tv_sec - next_.tv_sec) * 1'000'000'000 + (now.tv_nsec - next_.tv_nsec);
     return true;

@@ -57,8 +57,6 @@ std::vector<int> affinity_of(pid_t tid) {
   return cpus;
 }
 
-namespace {
-
 std::string thread_name(pid_t tid) {
   std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/comm");
   std::string name;
@@ -78,8 +76,6 @@ std::string scheduling_of(pid_t tid) {
     if (const int nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid)); nice != 0) out << ", nice " << nice;
   return out.str();
 }
-
-}  // namespace
 
 const char* thread_class_name(ThreadClass c) {
   switch (c) {

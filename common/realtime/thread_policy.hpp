@@ -61,6 +61,10 @@ struct Placement {
 
 // This process's threads (/proc/self/task), sorted.
 std::vector<pid_t> own_thread_ids();
+// Thread `tid` of this process as the kernel names it (its comm); empty if it is gone.
+std::string thread_name(pid_t tid);
+// "SCHED_FIFO 80", "normal" or "normal, nice -10": how the kernel schedules `tid` now.
+std::string scheduling_of(pid_t tid);
 // The CPUs thread or process `tid` may run on, sorted; empty if it is gone.
 std::vector<int> affinity_of(pid_t tid);
 // Lets `tid` run on `cpus` only; false (errno set) if the kernel refuses.

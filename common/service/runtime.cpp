@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +33,7 @@
 #include "common/dds/writer.hpp"
 #include "common/service/crash_report.hpp"
 #include "common/service/fastdds_log.hpp"
+#include "common/service/thread_dump.hpp"
 #include "common/translate/text.hpp"
 #include "systemPubSubTypes.h"
 
@@ -66,6 +68,9 @@ sigset_t block_stop_signals() {
 }
 
 constexpr std::chrono::seconds kStopGrace{15};
+// Services are active about 1 s after they start (a MagFloor's 16 at once): one that is not after this long says
+// what each of its threads is doing (thread_dump.hpp), for a start-up that hangs.
+constexpr std::chrono::seconds kSlowStart{10};
 // How often the command thread checks the streams' deadlines (and reports new misses on mf/events) at least: the
 // count is exact whenever it looks (StreamDeadline), the event comes this much later at most.
 constexpr int kDeadlineCheckMs = 100;
@@ -77,6 +82,24 @@ bool die_with_launcher() {
   if (!launcher || !*launcher) return true;
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   return getppid() == static_cast<pid_t>(std::atoi(launcher));
+}
+
+// The stop signal, on the signal thread. Until the service leaves 'configured' it also watches the start-up.
+int wait_for_stop_signal(const sigset_t& signals, const std::atomic<bool>& started, const std::string& instance) {
+  const auto slow_at = std::chrono::steady_clock::now() + kSlowStart;
+  while (!started.load()) {
+    const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(slow_at - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      spdlog::error("{} is not active {} s after it started; what each of its threads is doing (a start-up that "
+                    "hangs shows where):\n{}", instance, kSlowStart.count(), dump_threads());
+      break;
+    }
+    const timespec wait{static_cast<time_t>(left.count() / 1'000'000'000), static_cast<long>(left.count() % 1'000'000'000)};
+    if (const int sig = sigtimedwait(&signals, nullptr, &wait); sig > 0) return sig;
+  }
+  int sig = 0;
+  sigwait(&signals, &sig);
+  return sig;
 }
 
 bool is_for(const mf::msg::Command& c, const std::string& service) {
@@ -92,6 +115,7 @@ struct Runtime::Impl {
   std::mutex exit_mutex;
   std::condition_variable exit_cv;
   bool exiting = false;  // the runtime is being destroyed: the signal thread ends
+  std::atomic<bool> started{false};  // it left 'configured' (active, fault or stopping)
   std::thread command_thread;
   std::unique_ptr<mf::dds::Writer<mf::msg::ServiceStatePubSubType>> state_writer;
   std::unique_ptr<mf::dds::Reader<mf::msg::CommandPubSubType>> command_reader;
@@ -326,6 +350,7 @@ void Runtime::set_state(Lifecycle state, const std::string& detail) {
     impl_->table_due_ns = mf::dds::monotonic_ns() + 1'000'000'000;  // the loops have entered by then
   }
   state_ = state;
+  if (state != Lifecycle::kConfigured) impl_->started = true;
   auto& m = impl_->state_msg;
   m.state(to_msg(state));
   m.detail(mf::translate::bounded(detail, 160));
@@ -368,6 +393,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   logger->set_level(level);
   spdlog::set_default_logger(logger);
   install_crash_report(rt->instance_);
+  install_thread_dump();
 
   try {
     rt->config_file_ = opt.config_file.empty()
@@ -418,8 +444,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   Runtime* self = rt.get();
   rt->impl_->signal_thread = std::thread([self, stop_signals] {
     auto& impl = *self->impl_;
-    int sig = 0;
-    sigwait(&stop_signals, &sig);
+    const int sig = wait_for_stop_signal(stop_signals, impl.started, self->instance());
     std::unique_lock lock(impl.exit_mutex);
     if (impl.exiting) return;
     if (!self->stop_requested()) spdlog::info("signal {} received, stopping", sig);
@@ -427,8 +452,8 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     // A stop that hangs (a DDS teardown stuck on a dead peer) must not leave the process running, least of all
     // after its launcher is gone (the signal may be the launcher's death): it ends hard after kStopGrace.
     if (!impl.exit_cv.wait_for(lock, kStopGrace, [&] { return impl.exiting; })) {
-      std::fprintf(stderr, "%s: not stopped %lld s after signal %d, exiting now\n", self->instance().c_str(),
-                   static_cast<long long>(kStopGrace.count()), sig);
+      std::fprintf(stderr, "%s: not stopped %lld s after signal %d, exiting now; what each of its threads is doing:\n%s",
+                   self->instance().c_str(), static_cast<long long>(kStopGrace.count()), sig, dump_threads().c_str());
       _exit(3);
     }
   });
