@@ -4,7 +4,6 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/file.h>
-#include <sys/syscall.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -41,7 +40,7 @@ void spin(int cpu, const std::atomic<bool>& stop, std::atomic<uint64_t>& steps_a
   // Known to the policy first, then placed: a settle_unplaced() before this made it a helper, which the lines
   // below undo; one after leaves it alone. Placed first and known after, a settle in between would leave a
   // busy loop at a helper's nice -10 on every core.
-  ThreadPolicy::instance().adopt(static_cast<pid_t>(syscall(SYS_gettid)), "mf-keepawake", ThreadClass::kKeepAwake);
+  ThreadPolicy::instance().adopt(own_tid(), "mf-keepawake", ThreadClass::kKeepAwake);
   // Everything that can take a kernel lock (the move to its core, its stack's pages) while it still runs at a
   // helper's priority; idle priority last, after which it only spins: a thread at idle priority preempted inside
   // a page fault would hold the process's memory map lock against every other thread's mmap.

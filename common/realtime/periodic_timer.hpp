@@ -8,7 +8,6 @@
 #include <time.h>
 
 #include <cerrno>
-
 #include <cstdint>
 
 namespace mf::realtime {

@@ -18,9 +18,9 @@
 #include <sstream>
 
 namespace mf::realtime {
-namespace {
-
 pid_t own_tid() { return static_cast<pid_t>(syscall(SYS_gettid)); }
+
+namespace {
 
 bool realtime_disabled_by_environment() {
   const char* env = std::getenv("MAGFLOOR_REALTIME");
@@ -57,12 +57,14 @@ std::vector<int> affinity_of(pid_t tid) {
   return cpus;
 }
 
-std::string thread_name(pid_t tid) {
-  std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/comm");
-  std::string name;
-  std::getline(in, name);
-  return name;
+std::string task_file_line(pid_t tid, const std::string& file) {
+  std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/" + file);
+  std::string line;
+  std::getline(in, line);
+  return line;
 }
+
+std::string thread_name(pid_t tid) { return task_file_line(tid, "comm"); }
 
 std::string scheduling_of(pid_t tid) {
   const int policy = sched_getscheduler(tid);

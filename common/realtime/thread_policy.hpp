@@ -61,6 +61,10 @@ struct Placement {
 
 // This process's threads (/proc/self/task), sorted.
 std::vector<pid_t> own_thread_ids();
+// The calling thread's kernel id (gettid). Async-signal-safe.
+pid_t own_tid();
+// The first line of /proc/self/task/<tid>/<file> ("comm", "stat", "wchan", "syscall"); empty if the thread is gone.
+std::string task_file_line(pid_t tid, const std::string& file);
 // Thread `tid` of this process as the kernel names it (its comm); empty if it is gone.
 std::string thread_name(pid_t tid);
 // "SCHED_FIFO 80", "normal" or "normal, nice -10": how the kernel schedules `tid` now.

@@ -3,12 +3,13 @@
 #include <execinfo.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+
+#include "common/realtime/thread_policy.hpp"
 
 namespace mf::service {
 namespace {
@@ -71,7 +72,7 @@ void on_fatal_signal(int sig, siginfo_t* info, void*) {
   line.text(g_instance).text(": fatal signal ").decimal(static_cast<uint64_t>(sig)).text(" (").text(signal_name(sig));
   if (sig != SIGABRT) line.text(") at address ").hex(reinterpret_cast<uintptr_t>(info->si_addr));
   else line.text(")");
-  line.text(" in thread ").text(thread).text(" (tid ").decimal(static_cast<uint64_t>(syscall(SYS_gettid)))
+  line.text(" in thread ").text(thread).text(" (tid ").decimal(static_cast<uint64_t>(mf::realtime::own_tid()))
       .text("); backtrace:\n");
   line.write_to(STDERR_FILENO);
   void* frames[64];

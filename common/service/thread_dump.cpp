@@ -12,7 +12,6 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -44,38 +43,28 @@ std::mutex g_dump_mutex;
 
 int dump_signal() { return SIGRTMIN + 2; }
 
-pid_t own_tid() { return static_cast<pid_t>(syscall(SYS_gettid)); }
-
 // Async-signal-safe: atomics and backtrace() (warmed by install_crash_report, which loads libgcc's unwinder).
 void on_dump_signal(int) {
   const int saved_errno = errno;
   int asked = kAsked;
-  if (own_tid() == g_capture.tid.load() && g_capture.state.compare_exchange_strong(asked, kTaking)) {
+  if (mf::realtime::own_tid() == g_capture.tid.load() && g_capture.state.compare_exchange_strong(asked, kTaking)) {
     g_capture.depth = backtrace(g_capture.frames, kMaxFrames);
     g_capture.state.store(kTaken);
   }
   errno = saved_errno;
 }
 
-std::string first_line_of(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
-
 // "S (sleeping) in futex_wait_queue": the state letter from stat (after the name's closing parenthesis) and the
 // kernel function it waits in.
 std::string kernel_state(pid_t tid) {
-  const std::string task = "/proc/self/task/" + std::to_string(tid);
-  const std::string stat = first_line_of(task + "/stat");
+  const std::string stat = mf::realtime::task_file_line(tid, "stat");
   const size_t close = stat.rfind(')');
   if (close == std::string::npos || close + 2 >= stat.size()) return "gone";
   const char state = stat[close + 2];
   const char* what = state == 'R' ? "running" : state == 'S' ? "sleeping" : state == 'D' ? "held in the kernel"
                    : state == 'T' || state == 't' ? "stopped" : "other";
   std::string text = fmt::format("{} ({})", state, what);
-  if (const std::string wchan = first_line_of(task + "/wchan"); !wchan.empty() && wchan != "0")
+  if (const std::string wchan = mf::realtime::task_file_line(tid, "wchan"); !wchan.empty() && wchan != "0")
     text += " in " + wchan;
   return text;
 }
@@ -84,7 +73,7 @@ std::string kernel_state(pid_t tid) {
 // broken when the wait is interrupted (Fast DDS 2.9: "SHM Listener on port ... failure: Interrupted system call", then
 // "NOT Healthy"; so too when a debugger attaches). Such a thread is not asked for its stack.
 bool waits_on_shared_futex(pid_t tid) {
-  std::istringstream call(first_line_of("/proc/self/task/" + std::to_string(tid) + "/syscall"));
+  std::istringstream call(mf::realtime::task_file_line(tid, "syscall"));
   long number = -1;
   unsigned long address = 0, op = 0;
   call >> number >> std::hex >> address >> op;
@@ -144,7 +133,7 @@ std::string dump_threads(std::chrono::milliseconds answer_within) {
   std::ostringstream out;
   for (const pid_t tid : mf::realtime::own_thread_ids()) {
     out << fmt::format("thread {} \"{}\"{}, {}, {}:\n", tid, mf::realtime::thread_name(tid),
-                       tid == own_tid() ? " (this one)" : "", mf::realtime::scheduling_of(tid), kernel_state(tid));
+                       tid == mf::realtime::own_tid() ? " (this one)" : "", mf::realtime::scheduling_of(tid), kernel_state(tid));
     if (waits_on_shared_futex(tid)) {
       out << "  (no stack: it waits on a futex in shared memory, a Fast DDS shared-memory port that a signal would "
              "break)\n";
