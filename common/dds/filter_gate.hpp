@@ -18,6 +18,8 @@
 #include <string>
 #include <utility>
 
+#include "common/realtime/flow_priority.hpp"
+
 namespace mf::dds {
 
 // A gate nobody opened opens by itself after this long. It must outlast any real change: a change whose thread was
@@ -35,8 +37,8 @@ inline constexpr int64_t kGateStaleNs = 20'000'000;
 inline constexpr int64_t kGateDrainReportNs = 100'000'000;
 inline constexpr int64_t kGateDrainLimitNs = 1'000'000'000;
 
-// Above the loops' SCHED_FIFO 80 (common/realtime/thread_policy.hpp): no loop preempts a change it waits for.
-inline constexpr int kGateChangePriority = 81;
+// Above every service's loops (common/realtime/flow_priority.hpp): no loop preempts a change it waits for.
+inline constexpr int kGateChangePriority = mf::realtime::kHighestLoopPriority + 1;
 
 class FilterGate {
  public:

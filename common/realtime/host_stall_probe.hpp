@@ -33,7 +33,7 @@ struct HostStallSnapshot {
 // thread of the guest: by the host (a vCPU held), an interrupt, or a kernel section that cannot be preempted.
 struct HostStallProbeOptions {
   int cpu = -1;                        // -1: the first CPU that carries no loop
-  int priority = 90;                   // above kRealtimePriority: nothing of the stack preempts it
+  int priority = 90;                   // above kHighestLoopPriority: nothing of the stack preempts it
   int64_t keep_from_ns = 5'000'000;    // the wake-ups at least this late are kept as stalls
 };
 

@@ -1,5 +1,7 @@
 #include "common/realtime/thread_policy.hpp"
 
+#include "common/realtime/flow_priority.hpp"
+
 #include <alloca.h>
 #include <dirent.h>
 #include <malloc.h>
@@ -137,7 +139,7 @@ ThreadPolicy& ThreadPolicy::instance() {
   return policy;
 }
 
-ThreadPolicy::ThreadPolicy() : all_cpus_(affinity_of(0)) {
+ThreadPolicy::ThreadPolicy() : all_cpus_(affinity_of(0)), loop_priority_(kLowestLoopPriority) {
   if (all_cpus_.empty()) all_cpus_.push_back(0);
   if (const char* env = std::getenv("MAGFLOOR_RT_CPUS"); env && *env) {
     for (int c : parse_cpu_list(env))
@@ -147,6 +149,16 @@ ThreadPolicy::ThreadPolicy() : all_cpus_(affinity_of(0)) {
   for (int c : all_cpus_)
     if (std::find(realtime_cpus_.begin(), realtime_cpus_.end(), c) == realtime_cpus_.end()) other_cpus_.push_back(c);
   if (other_cpus_.empty()) other_cpus_ = all_cpus_;
+}
+
+void ThreadPolicy::set_service(std::string_view service) {
+  std::lock_guard lock(mutex_);
+  loop_priority_ = loop_priority_of(service);
+}
+
+int ThreadPolicy::loop_priority() const {
+  std::lock_guard lock(mutex_);
+  return loop_priority_;
 }
 
 bool ThreadPolicy::realtime_permitted() const {
@@ -162,7 +174,7 @@ Placement ThreadPolicy::apply(pid_t tid, ThreadClass thread_class) {
   const bool wants_realtime = thread_class == ThreadClass::kLoop || thread_class == ThreadClass::kFeed || transport;
   if (wants_realtime) {
     sched_param param{};
-    param.sched_priority = transport ? kTransportPriority : kRealtimePriority;
+    param.sched_priority = transport ? kTransportPriority : loop_priority_;
     if (realtime_disabled_by_environment()) {
       p.note = "MAGFLOOR_REALTIME=off";
     } else if (sched_setscheduler(tid, SCHED_FIFO, &param) == 0) {

@@ -14,11 +14,12 @@
 //            scheduling, 0 with these at SCHED_FIFO 1.
 //   helper - everything else: commands, logging, file I/O, the ILC's FFT, threads DDS makes later. Normal
 //            scheduling on any core, so that nothing that can take long ever holds a real-time core.
-// Loops and feeds run SCHED_FIFO at one priority, kRealtimePriority, on the real-time cores: each runs its short
-// cycle to its end, in the order they were woken. A higher priority for the woken thread would preempt its waker
-// in the middle of the hand-over (Fast DDS notifies its shared-memory ports and wait-sets under their locks), and
-// each sample would cost two more context switches (measured: a relay's receive thread woke 2200 times a second for
-// 1000 samples with the feed above the loops, 1100 at one priority).
+// Loops and feeds run SCHED_FIFO on the real-time cores, a service's all at its one priority (flow_priority.hpp:
+// 85 for the sensor gateways down to 80 for a service outside the pose's flow): within a service each runs its
+// short cycle to its end, in the order they were woken. A higher priority for the woken thread would preempt its
+// waker in the middle of the hand-over (Fast DDS notifies its shared-memory ports and wait-sets under their locks),
+// and each sample would cost two more context switches (measured: a relay's receive thread woke 2200 times a second
+// for 1000 samples with the feed above the loops, 1100 at one priority); so the ranks descend along the flow.
 // Real-time classes are granted where the process may (root, CAP_SYS_NICE, an rtprio limit; the systemd units and
 // the compose file grant it) and MAGFLOOR_REALTIME is not "off"; otherwise the thread stays at normal scheduling
 // and the table says why. The real-time cores are MAGFLOOR_RT_CPUS ("1", "2-3", "0,2"; magfloor-launch sets it for
@@ -29,6 +30,7 @@
 
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mf::realtime {
@@ -39,7 +41,6 @@ enum class ThreadClass { kLoop, kFeed, kTransport, kHelper, kKeepAwake };
 
 const char* thread_class_name(ThreadClass c);  // "loop", "feed", "transport", "helper", "keep-awake"
 
-inline constexpr int kRealtimePriority = 80;
 inline constexpr int kTransportPriority = 1;
 // Helpers stay at normal scheduling, but at this nice value where permitted: a thread Fast DDS makes after the
 // participant, or a command that writes, can hold a lock the loops take too, and at nice 0 a busy process
@@ -56,7 +57,7 @@ struct Placement {
   int nice = 0;           // a helper's nice value
   std::string cpus;       // its affinity, e.g. "1" or "0-1"
   std::string note;       // why it is not what its class asks for, if it is not
-  std::string text() const;  // "loop, SCHED_FIFO 80 on CPU 1" or "loop, normal scheduling (no real-time permission)"
+  std::string text() const;  // "loop, SCHED_FIFO 84 on CPU 1" or "loop, normal scheduling (no real-time permission)"
 };
 
 // This process's threads (/proc/self/task), sorted.
@@ -83,6 +84,12 @@ class ThreadPolicy {
  public:
   // The process's one policy.
   static ThreadPolicy& instance();
+
+  // The service this process runs: its loops and feeds take loop_priority_of(service) (flow_priority.hpp), from
+  // here on. Before the first placement (Runtime::main does it); a process that never says runs at
+  // kLowestLoopPriority.
+  void set_service(std::string_view service);
+  int loop_priority() const;
 
   // The calling thread joins `thread_class`, under `name` (shown in the table, top and /proc; 15 characters kept).
   Placement enter(const std::string& name, ThreadClass thread_class);
@@ -132,6 +139,7 @@ class ThreadPolicy {
   std::vector<int> realtime_cpus_;
   std::vector<int> all_cpus_;
   std::vector<int> other_cpus_;
+  int loop_priority_;
   std::string memory_;
 };
 

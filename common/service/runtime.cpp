@@ -387,6 +387,7 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   }
   std::unique_ptr<Runtime> rt(new Runtime());
   rt->service_ = service_name;
+  mf::realtime::ThreadPolicy::instance().set_service(service_name);  // before any thread is placed
   rt->instance_ = opt.instance.empty() ? service_name : opt.instance;
   auto logger = spdlog::stderr_color_mt(rt->instance_);
   logger->set_pattern("%H:%M:%S.%e %^%-5l%$ [%n] %v");

@@ -112,6 +112,8 @@ TEST(FilterGate, TheChangingThreadRunsAboveTheLoopsUntilItOpensAGate) {
     EXPECT_EQ(during.sched_priority, kGateChangePriority);
   }
   EXPECT_EQ(after.sched_priority, before.sched_priority);
+  for (const char* service : {"camera-gw", "laser-gw", "pose-fusion", "controller", "amplifier", "sim", "planner"})
+    EXPECT_GT(kGateChangePriority, mf::realtime::loop_priority_of(service)) << service;
 }
 
 // A service places its DDS threads as it becomes active, while discovery may be in the middle of a change: the

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <thread>
 
+#include "common/realtime/flow_priority.hpp"
 #include "common/realtime/thread_policy.hpp"
 
 namespace mf::realtime {
@@ -42,7 +43,7 @@ TEST(ThreadPolicy, LoopsRunRealTimeOnTheRealTimeCoresAndHelpersAnywhereAtNormalP
   }).join();
   if (policy.realtime_permitted()) {
     EXPECT_TRUE(loop.realtime) << loop.note;
-    EXPECT_EQ(loop.priority, kRealtimePriority);
+    EXPECT_EQ(loop.priority, policy.loop_priority());
     EXPECT_EQ(loop_policy, SCHED_FIFO);
     EXPECT_EQ(inherited_policy, SCHED_FIFO);
     EXPECT_EQ(loop.cpus, cpu_list_text(policy.realtime_cpus()));
@@ -78,12 +79,51 @@ TEST(ThreadPolicy, TransportThreadsRunAtTheLowestRealTimePriorityOffTheLoopsCore
   if (policy.realtime_permitted()) {
     EXPECT_TRUE(transport.realtime) << transport.note;
     EXPECT_EQ(transport.priority, kTransportPriority);
-    EXPECT_LT(kTransportPriority, kRealtimePriority);
+    EXPECT_LT(kTransportPriority, kLowestLoopPriority);
     EXPECT_EQ(transport_policy, SCHED_FIFO);
     EXPECT_EQ(transport.text().rfind("transport, SCHED_FIFO 1 on CPU ", 0), 0u) << transport.text();
   } else {
     EXPECT_FALSE(transport.realtime);
     EXPECT_EQ(transport_policy, SCHED_OTHER);
+  }
+}
+
+// A service's loops and feeds take its rank in the pose's flow, and a thread placed again (the filter gate giving
+// back its own) gets the rank it has now.
+TEST(ThreadPolicy, LoopsAndFeedsTakeTheirServicesRankInThePosesFlow) {
+  auto& policy = ThreadPolicy::instance();
+  policy.set_service("pose-fusion");
+  EXPECT_EQ(policy.loop_priority(), loop_priority_of("pose-fusion"));
+  Placement loop, feed;
+  int loop_priority = -1, feed_priority = -1, replaced_priority = -1;
+  std::thread([&] {
+    loop = policy.enter("test-fusion", ThreadClass::kLoop);
+    sched_param p{};
+    sched_getparam(0, &p);
+    loop_priority = p.sched_priority;
+    std::thread([&] {
+      feed = policy.place(tid(), "test-feed", ThreadClass::kFeed);
+      sched_param f{};
+      sched_getparam(0, &f);
+      feed_priority = f.sched_priority;
+    }).join();
+    policy.set_service("planner");
+    policy.reapply_own();
+    sched_getparam(0, &p);
+    replaced_priority = p.sched_priority;
+  }).join();
+  policy.set_service("");
+  EXPECT_EQ(policy.loop_priority(), kLowestLoopPriority);
+  if (policy.realtime_permitted()) {
+    EXPECT_EQ(loop.priority, loop_priority_of("pose-fusion"));
+    EXPECT_EQ(loop_priority, loop_priority_of("pose-fusion"));
+    EXPECT_EQ(feed_priority, loop_priority_of("pose-fusion"));
+    EXPECT_EQ(loop.text().rfind("loop, SCHED_FIFO 84 on CPU ", 0), 0u) << loop.text();
+    EXPECT_EQ(replaced_priority, kLowestLoopPriority);
+  } else {  // normal scheduling has no SCHED_FIFO priority
+    EXPECT_FALSE(loop.realtime);
+    EXPECT_EQ(loop_priority, 0);
+    EXPECT_EQ(feed_priority, 0);
   }
 }
 
