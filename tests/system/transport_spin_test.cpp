@@ -7,6 +7,8 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdio>
+#include <string>
 #include <thread>
 
 #include "common/launch/shm_ports.hpp"
@@ -18,29 +20,60 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// The scene is set only if Fast DDS's own health check has not already condemned the stopped service's port: the
+// peer, opening that port, waits up to healthy_check_timeout_ms (1 s) for every waiting listener's counter to move
+// since the port was last verified, and a listener stopped after the verification but before its next timed wake
+// (every third of that timeout) never moves it; the port is then marked not ok and, once the service runs again,
+// removed, and no message waits in it (seen about once in fifteen runs). That outcome is told apart by what the
+// service logs, and the scene is set again with a new service.
+enum class Scene { kSpun, kPortCondemned, kNeither };
+
+Scene wait_for_spin_or_condemned_port(const Process& service, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    const std::string out = service.output();
+    if (out.find("spun on its CPU") != std::string::npos) return Scene::kSpun;
+    if (out.find("port marked as not ok") != std::string::npos) return Scene::kPortCondemned;
+    std::this_thread::sleep_for(50ms);
+  }
+  return Scene::kNeither;
+}
+
 TEST(TransportSpin, AServiceWhoseListenerSpinsSaysSoPutsItAsideAndStillAnswers) {
   const std::string domain = std::to_string(test_domain_id());
-  Process supervisor({bin_path("magfloor-supervisor"), "--installation", "prototype64-camera", "--domain", domain});
-  ASSERT_TRUE(supervisor.wait_for_output("threads:", 20s)) << supervisor.output();
-  ASSERT_EQ(run_ctl({"ping"}, 5, 30s).exit_code, 0) << supervisor.output();
+  constexpr int kAttempts = 4;
+  for (int attempt = 1; attempt <= kAttempts; ++attempt) {
+    Process supervisor({bin_path("magfloor-supervisor"), "--installation", "prototype64-camera", "--domain", domain});
+    ASSERT_TRUE(supervisor.wait_for_output("threads:", 20s)) << supervisor.output();
+    ASSERT_EQ(run_ctl({"ping"}, 5, 30s).exit_code, 0) << supervisor.output();
 
-  ASSERT_EQ(kill(supervisor.pid(), SIGSTOP), 0);
-  {
-    const uint32_t port = mf::launch::shm_port_block(supervisor.pid(), 0) + mf::launch::kMetatrafficPort;
-    Process peer({test_bin_path("mf-dds-peer"), "announce-shm", domain, std::to_string(port)});
-    ASSERT_NE(peer.wait(20s), -1) << peer.output();
-    ASSERT_NE(peer.output().find("and left"), std::string::npos) << peer.output();
+    ASSERT_EQ(kill(supervisor.pid(), SIGSTOP), 0);
+    {
+      const uint32_t port = mf::launch::shm_port_block(supervisor.pid(), 0) + mf::launch::kMetatrafficPort;
+      Process peer({test_bin_path("mf-dds-peer"), "announce-shm", domain, std::to_string(port)});
+      ASSERT_NE(peer.wait(20s), -1) << peer.output();
+      ASSERT_NE(peer.output().find("and left"), std::string::npos) << peer.output();
+    }
+    ASSERT_EQ(kill(supervisor.pid(), SIGCONT), 0);
+
+    const Scene scene = wait_for_spin_or_condemned_port(supervisor, 20s);
+    if (scene == Scene::kPortCondemned && attempt < kAttempts) {
+      std::printf("attempt %d: Fast DDS's health check condemned the stopped service's port first; again\n", attempt);
+      supervisor.signal(SIGTERM);
+      EXPECT_NE(supervisor.wait(20s), -1) << supervisor.output();
+      clean_dds_shared_memory();
+      continue;
+    }
+    ASSERT_EQ(scene, Scene::kSpun) << "the peer's message did not make the listener spin, or the spin was not found"
+                                   << " (attempt " << attempt << "):\n" << supervisor.output();
+    EXPECT_TRUE(supervisor.wait_for_output("It now runs SCHED_IDLE", 1s)) << supervisor.output();
+    const auto ping = run_ctl({"ping"}, 5, 30s);
+    EXPECT_EQ(ping.exit_code, 0) << "the service no longer answers:\n" << ping.output << supervisor.output();
+    supervisor.signal(SIGTERM);
+    EXPECT_NE(supervisor.wait(20s), -1) << supervisor.output();
+    clean_dds_shared_memory();
+    return;
   }
-  ASSERT_EQ(kill(supervisor.pid(), SIGCONT), 0);
-
-  ASSERT_TRUE(supervisor.wait_for_output("spun on its CPU", 20s))
-      << "the peer's message did not make the listener spin, or the spin was not found:\n" << supervisor.output();
-  EXPECT_TRUE(supervisor.wait_for_output("It now runs SCHED_IDLE", 1s)) << supervisor.output();
-  const auto ping = run_ctl({"ping"}, 5, 30s);
-  EXPECT_EQ(ping.exit_code, 0) << "the service no longer answers:\n" << ping.output << supervisor.output();
-  supervisor.signal(SIGTERM);
-  EXPECT_NE(supervisor.wait(20s), -1) << supervisor.output();
-  clean_dds_shared_memory();
 }
 
 }  // namespace
