@@ -1,7 +1,5 @@
 #include "common/realtime/thread_policy.hpp"
 
-#include "common/realtime/flow_priority.hpp"
-
 #include <alloca.h>
 #include <dirent.h>
 #include <malloc.h>
@@ -18,6 +16,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include "common/realtime/flow_priority.hpp"
 
 namespace mf::realtime {
 pid_t own_tid() { return static_cast<pid_t>(syscall(SYS_gettid)); }

@@ -81,12 +81,18 @@ std::string Process::notable_output(size_t max_lines) const {
 }
 
 bool Process::wait_for_output(const std::string& text, std::chrono::milliseconds timeout) const {
+  return wait_for_any_output({text}, timeout) == 0;
+}
+
+int Process::wait_for_any_output(const std::vector<std::string>& texts, std::chrono::milliseconds timeout) const {
   const auto until = std::chrono::steady_clock::now() + timeout;
-  while (output().find(text) == std::string::npos) {
-    if (std::chrono::steady_clock::now() > until) return false;
+  for (;;) {
+    const std::string out = output();
+    for (size_t i = 0; i < texts.size(); ++i)
+      if (out.find(texts[i]) != std::string::npos) return static_cast<int>(i);
+    if (std::chrono::steady_clock::now() > until) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return true;
 }
 
 unsigned test_domain_id() {

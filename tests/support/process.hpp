@@ -28,6 +28,9 @@ class Process {
   std::string notable_output(size_t max_lines = 60) const;
   // Waits until the output contains `text`; false on timeout.
   bool wait_for_output(const std::string& text, std::chrono::milliseconds timeout) const;
+  // Waits until the output contains one of `texts`: the index of the first of them it contains (in their order),
+  // or -1 on timeout.
+  int wait_for_any_output(const std::vector<std::string>& texts, std::chrono::milliseconds timeout) const;
 
  private:
   pid_t pid_ = -1;

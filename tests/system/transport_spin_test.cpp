@@ -9,7 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <thread>
+#include <vector>
 
 #include "common/launch/shm_ports.hpp"
 #include "tests/support/ctl.hpp"
@@ -26,18 +26,9 @@ using namespace std::chrono_literals;
 // (every third of that timeout) never moves it; the port is then marked not ok and, once the service runs again,
 // removed, and no message waits in it (seen about once in fifteen runs). That outcome is told apart by what the
 // service logs, and the scene is set again with a new service.
-enum class Scene { kSpun, kPortCondemned, kNeither };
-
-Scene wait_for_spin_or_condemned_port(const Process& service, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    const std::string out = service.output();
-    if (out.find("spun on its CPU") != std::string::npos) return Scene::kSpun;
-    if (out.find("port marked as not ok") != std::string::npos) return Scene::kPortCondemned;
-    std::this_thread::sleep_for(50ms);
-  }
-  return Scene::kNeither;
-}
+// What the service logs, by outcome: the scene was set (its listener spun), or Fast DDS condemned the port first.
+constexpr int kSpun = 0, kPortCondemned = 1;
+const std::vector<std::string> kOutcomeLines{"spun on its CPU", "port marked as not ok"};
 
 TEST(TransportSpin, AServiceWhoseListenerSpinsSaysSoPutsItAsideAndStillAnswers) {
   const std::string domain = std::to_string(test_domain_id());
@@ -56,16 +47,16 @@ TEST(TransportSpin, AServiceWhoseListenerSpinsSaysSoPutsItAsideAndStillAnswers) 
     }
     ASSERT_EQ(kill(supervisor.pid(), SIGCONT), 0);
 
-    const Scene scene = wait_for_spin_or_condemned_port(supervisor, 20s);
-    if (scene == Scene::kPortCondemned && attempt < kAttempts) {
+    const int seen = supervisor.wait_for_any_output(kOutcomeLines, 20s);
+    if (seen == kPortCondemned && attempt < kAttempts) {
       std::printf("attempt %d: Fast DDS's health check condemned the stopped service's port first; again\n", attempt);
       supervisor.signal(SIGTERM);
       EXPECT_NE(supervisor.wait(20s), -1) << supervisor.output();
       clean_dds_shared_memory();
       continue;
     }
-    ASSERT_EQ(scene, Scene::kSpun) << "the peer's message did not make the listener spin, or the spin was not found"
-                                   << " (attempt " << attempt << "):\n" << supervisor.output();
+    ASSERT_EQ(seen, kSpun) << "the peer's message did not make the listener spin, or the spin was not found"
+                           << " (attempt " << attempt << "):\n" << supervisor.output();
     EXPECT_TRUE(supervisor.wait_for_output("It now runs SCHED_IDLE", 1s)) << supervisor.output();
     const auto ping = run_ctl({"ping"}, 5, 30s);
     EXPECT_EQ(ping.exit_code, 0) << "the service no longer answers:\n" << ping.output << supervisor.output();
