@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(magfloor VERSION 0.1.0 LANGUAGES CXX)
+project(magfloor VERSION 0.1.0 LANGUAGES CXX C)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,5 +36,6 @@ add_subdirectory(services)
 add_subdirectory(tools/magnetics)
 add_subdirectory(tools/experiment)
 add_subdirectory(tools/soak)
+add_subdirectory(tools/qos_table)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -8,7 +8,7 @@ RUN apt-get update -q && apt-get install -y -q --no-install-recommends \
       build-essential cmake ninja-build pkg-config git \
       libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless \
       libeigen3-dev libprotobuf-dev protobuf-compiler libspdlog-dev libfmt-dev \
-      libcli11-dev nlohmann-json3-dev libreadline-dev libgtest-dev libgmock-dev libbenchmark-dev \
+      libcli11-dev nlohmann-json3-dev libreadline-dev libgtest-dev libgmock-dev libbenchmark-dev cyclonedds-dev \
     && rm -rf /var/lib/apt/lists/*
 # The binaries find deploy/ under the source root they were built from: build where the runtime keeps it.
 WORKDIR /opt/magfloor

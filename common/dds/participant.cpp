@@ -15,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/TransportInterface.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -166,6 +167,16 @@ void place_on_udp_only(fdds::DomainParticipantQos& qos) {
   enlarge_udp_receive_buffer(qos);
 }
 
+// The profile's kTypeInformationProperty: anything but "off" (or none) announces TypeInformation.
+bool profile_announces_type_information(const fdds::DomainParticipantQos& qos) {
+  const std::string* value =
+      eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(qos.properties(), kTypeInformationProperty);
+  if (!value || *value == "on") return true;
+  if (*value == "off") return false;
+  throw DdsError(std::string("participant profile property ") + kTypeInformationProperty + " is '" + *value +
+                 "': give on or off");
+}
+
 bool has_shared_memory_transport(const fdds::DomainParticipantQos& qos) {
   if (qos.transport().use_builtin_transports) return true;
   return std::any_of(qos.transport().user_transports.begin(), qos.transport().user_transports.end(), [](const auto& t) {
@@ -187,6 +198,7 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   if (!options.name.empty()) qos.name(options.name);
   if (!options.discovery_server.empty()) make_discovery_client(qos, options.discovery_server);
   if (options.tool) place_on_udp_only(qos);
+  announce_type_information_ = profile_announces_type_information(qos);
   shared_memory_ = has_shared_memory_transport(qos);
   static std::atomic<int> participants_in_process{0};
   port_block_ = mf::launch::shm_port_block(getpid(), participants_in_process++);
@@ -223,11 +235,12 @@ Participant::~Participant() {
 }
 
 fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport& type) {
-  // Announce the type by its TypeInformation only, not by a TypeObject in discovery: Fast DDS 2.9 builds a
-  // DynamicType from a discovered TypeObject in its discovery thread, and crashes there on an array of a struct it
-  // does not know (TypeObjectFactory::get_array_identifier). A spy asks the type lookup service instead.
+  // Announce the type by its TypeInformation only (unless the profile leaves that out too), not by a TypeObject in
+  // discovery: Fast DDS 2.9 builds a DynamicType from a discovered TypeObject in its discovery thread, and crashes
+  // there on an array of a struct it does not know (TypeObjectFactory::get_array_identifier). A spy asks the type
+  // lookup service instead.
   type->auto_fill_type_object(false);
-  type->auto_fill_type_information(true);
+  type->auto_fill_type_information(announce_type_information_);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
       participant_->find_type(type.get_type_name()).empty())
     throw DdsError("could not register type " + type.get_type_name());

@@ -51,6 +51,12 @@ struct ParticipantOptions {
   bool tool = false;
 };
 
+// A participant profile's property (deploy/qos/magfloor_qos.xml, <propertiesPolicy>) that leaves the types'
+// TypeInformation out of every endpoint's discovery data when it is "off". Fast DDS 2.9 encodes that parameter in a
+// form other vendors' DDS (Cyclone DDS 0.10) refuses, and they then drop the whole endpoint; without it they match
+// by type name, and our spy falls back to its compiled-in types (deploy/README.md says what each choice costs).
+inline constexpr const char* kTypeInformationProperty = "magfloor.type_information";
+
 // $MAGFLOOR_QOS_FILE, else deploy/qos/magfloor_qos.xml of the source tree the binary was built from.
 std::string default_qos_file();
 
@@ -103,6 +109,9 @@ class Participant {
   // transport threads.
   std::vector<pid_t> transport_threads() const;
   bool has_shared_memory() const { return shared_memory_; }
+  // Whether its endpoints announce their types' TypeInformation in discovery (the profile's choice,
+  // kTypeInformationProperty).
+  bool announces_type_information() const { return announce_type_information_; }
 
   // The readers with a stream deadline (Reader registers itself); check_deadlines() counts their misses up to now
   // and reports new ones on mf/events (a service's command thread calls it, never a loop).
@@ -129,6 +138,7 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   bool shared_memory_ = false;
+  bool announce_type_information_ = true;
   uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
   std::unique_ptr<PeerLog> peer_log_;  // a service's, when no listener was given; outlives the participant
   mutable std::mutex stream_mutex_;

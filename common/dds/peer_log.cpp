@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/dds/dds_vendor.hpp"
+
 namespace mf::dds {
 
 namespace rtps = eprosima::fastrtps::rtps;
@@ -15,7 +17,11 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   std::lock_guard lock(mutex_);
   if (info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
     lost_.insert(prefix.str());
-    spdlog::warn("{}: lost participant {} ({}): nothing from it within its lease", self_, name, prefix.str());
+    // Another vendor's participant that leaves is dropped so too: Fast DDS 2.9 does not read its farewell
+    // (fastdds_log.cpp), so the line names the vendor.
+    spdlog::warn("{}: lost participant {} ({}, {}): nothing from it within its lease", self_,
+                 name.empty() ? "(unnamed)" : name, prefix.str(),
+                 dds_vendor_name(info.info.m_VendorId[0], info.info.m_VendorId[1]));
   } else if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT && lost_.erase(prefix.str())) {
     spdlog::info("{}: participant {} ({}) is back", self_, name, prefix.str());
   }

@@ -11,6 +11,8 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "common/dds/clock.hpp"
+#include "common/dds/dds_vendor.hpp"
+#include "common/introspection/endpoint_qos.hpp"
 #include "common/introspection/id_text.hpp"
 
 namespace mf::introspection {
@@ -20,13 +22,6 @@ namespace ft = eprosima::fastrtps::types;
 
 namespace {
 
-template <class Qos>
-void fill_qos(EndpointEntry& e, const Qos& qos) {
-  e.reliable = qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS;
-  e.transient_local = qos.m_durability.kind != fdds::VOLATILE_DURABILITY_QOS;
-  e.deadline_s = period_s(qos.m_deadline.period);
-}
-
 template <class ProxyData>
 EndpointEntry endpoint(const ProxyData& d) {
   EndpointEntry e;
@@ -34,7 +29,7 @@ EndpointEntry endpoint(const ProxyData& d) {
   e.participant_guid_prefix = id_text(d.guid().guidPrefix);
   e.topic = d.topicName().to_string();
   e.type_name = d.typeName().to_string();
-  fill_qos(e, d.m_qos);
+  e.qos = endpoint_qos(d.m_qos);
   e.first_seen_ns = dds::monotonic_ns();
   e.has_type_object = (d.has_type() && d.type().m_type_object._d() == ft::EK_COMPLETE) ||
                       (d.has_type_information() && d.type_information().assigned());
@@ -77,6 +72,7 @@ void DomainGraph::on_participant_discovery(fdds::DomainParticipant*, rtps::Parti
   ParticipantEntry& p = participants_[prefix];
   p.guid_prefix = prefix;
   p.name = info.info.m_participantName.to_string();
+  p.vendor = dds::dds_vendor_name(info.info.m_VendorId[0], info.info.m_VendorId[1]);
   for (const auto& property : info.info.m_properties) {
     const std::string key = property.first();
     if (key == fdds::parameter_policy_physical_data_host) p.host = property.second();
@@ -203,6 +199,19 @@ std::vector<TopicSummary> DomainGraph::topics() const {
   for (auto& [name, t] : by_name) {
     t.type_discovered = discovered_.count(t.type_name) > 0 || matches_compiled_.count(t.type_name) > 0;
     out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::vector<Mismatch> DomainGraph::mismatches() const {
+  std::lock_guard lock(mutex_);
+  std::vector<Mismatch> out;
+  for (const auto& [wg, w] : writers_) {
+    for (const auto& [rg, r] : readers_) {
+      if (w.topic != r.topic || is_self(w.participant_guid_prefix) || is_self(r.participant_guid_prefix)) continue;
+      auto reasons = diagnostics::qos_mismatches(w.qos, r.qos);
+      if (!reasons.empty()) out.push_back({w, r, std::move(reasons)});
+    }
   }
   return out;
 }

@@ -15,6 +15,8 @@
 #include <fastrtps/types/DynamicTypePtr.h>
 #include <fastrtps/types/TypeObject.h>
 
+#include "common/diagnostics/qos_match.hpp"
+
 namespace mf::introspection {
 
 struct ParticipantEntry {
@@ -24,6 +26,7 @@ struct ParticipantEntry {
   std::string process;  // fastdds.physical_data.process (the pid)
   std::string user;
   std::string address;  // first unicast metatraffic locator
+  std::string vendor;   // its DDS implementation, from the vendor id it announced (common/dds/dds_vendor.hpp)
 };
 
 // A QoS period in seconds; 0 for an infinite one (no deadline).
@@ -36,9 +39,7 @@ struct EndpointEntry {
   std::string participant_guid_prefix;
   std::string topic;
   std::string type_name;
-  bool reliable = false;
-  bool transient_local = false;
-  double deadline_s = 0;  // 0: infinite
+  diagnostics::EndpointQos qos;  // what matching depends on (common/diagnostics/qos_match.hpp)
   bool has_type_object = false;  // its discovery data carried a complete TypeObject or TypeInformation
   int64_t first_seen_ns = 0;     // monotonic clock
 };
@@ -62,6 +63,11 @@ struct TopicSummary {
   bool type_discovered = false;  // a writer's announced type is known
 };
 
+struct Mismatch {
+  EndpointEntry writer, reader;
+  std::vector<std::string> reasons;
+};
+
 class DomainGraph : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   // Endpoints of this participant itself are left out of every listing.
@@ -71,6 +77,8 @@ class DomainGraph : public eprosima::fastdds::dds::DomainParticipantListener {
   std::vector<EndpointEntry> writers() const;
   std::vector<EndpointEntry> readers() const;
   std::vector<TopicSummary> topics() const;
+  // Every writer and reader of one topic whose QoS do not match, with the reasons (foreign writers among them).
+  std::vector<Mismatch> mismatches() const;
   std::vector<EndpointEntry> writers_of(const std::string& topic) const;
   std::optional<ParticipantEntry> participant(const std::string& guid_prefix) const;
 

@@ -14,6 +14,7 @@
 #include "common/dds/clock.hpp"
 #include "common/dds/topics.hpp"
 #include "common/diagnostics/sample_format.hpp"
+#include "common/introspection/qos_table.hpp"
 
 namespace mf::introspection {
 namespace fdds = eprosima::fastdds::dds;
@@ -109,20 +110,61 @@ std::vector<TopicRow> Spy::topic_rows() const {
   return rows;
 }
 
+namespace {
+
+// Whether a participant's endpoints announced their types ("announced", "not announced", "some": both kinds), or
+// "-" when it has none: a foreign vendor's participant that leaves TypeInformation out shows "not announced".
+std::string type_information_text(const DomainGraph& graph, const std::string& guid_prefix) {
+  int with = 0, without = 0;
+  for (const auto& all : {graph.writers(), graph.readers()})
+    for (const auto& e : all)
+      if (e.participant_guid_prefix == guid_prefix) (e.has_type_object ? with : without) += 1;
+  if (with + without == 0) return "-";
+  return without == 0 ? "announced" : with == 0 ? "not announced" : "some";
+}
+
+}  // namespace
+
 std::string Spy::participants_text(bool as_json) const {
   const auto all = graph().participants();
   if (as_json) {
     json out = json::array();
     for (const auto& p : all)
-      out.push_back({{"name", p.name}, {"guid", p.guid_prefix}, {"host", p.host}, {"process", p.process},
-                     {"user", p.user}, {"address", p.address}});
+      out.push_back({{"name", p.name}, {"guid", p.guid_prefix}, {"vendor", p.vendor}, {"host", p.host},
+                     {"process", p.process}, {"user", p.user}, {"address", p.address},
+                     {"type_information", type_information_text(graph(), p.guid_prefix)}});
     return out.dump(2) + "\n";
   }
-  std::string text = fmt::format("{:<24} {:<38} {:<16} {:>8}  {}\n", "NAME", "GUID PREFIX", "HOST", "PROCESS", "ADDRESS");
+  std::string text = fmt::format("{:<24} {:<38} {:<20} {:<13} {:<16} {:>8}  {}\n", "NAME", "GUID PREFIX", "VENDOR",
+                                 "TYPE INFO", "HOST", "PROCESS", "ADDRESS");
   for (const auto& p : all)
-    text += fmt::format("{:<24} {:<38} {:<16} {:>8}  {}\n", p.name.empty() ? "(unnamed)" : p.name, p.guid_prefix,
-                        p.host, p.process, p.address);
+    text += fmt::format("{:<24} {:<38} {:<20} {:<13} {:<16} {:>8}  {}\n", p.name.empty() ? "(unnamed)" : p.name,
+                        p.guid_prefix, p.vendor, type_information_text(graph(), p.guid_prefix), p.host, p.process,
+                        p.address);
   return text + fmt::format("{} participant(s)\n", all.size());
+}
+
+std::string Spy::mismatches_text(bool as_json) const {
+  auto all = graph().mismatches();
+  std::erase_if(all, [&](const Mismatch& m) { return !topic_filter_.matches(m.writer.topic); });
+  auto who = [&](const EndpointEntry& e) {
+    auto p = graph().participant(e.participant_guid_prefix);
+    if (!p) return e.participant_guid_prefix;
+    return (p->name.empty() ? e.participant_guid_prefix : p->name) + " (" + p->vendor + ")";
+  };
+  if (as_json) {
+    json out = json::array();
+    for (const auto& m : all)
+      out.push_back({{"topic", m.writer.topic}, {"writer", who(m.writer)}, {"writer_guid", m.writer.guid},
+                     {"reader", who(m.reader)}, {"reader_guid", m.reader.guid}, {"reasons", m.reasons}});
+    return out.dump(2) + "\n";
+  }
+  std::string text;
+  for (const auto& m : all) {
+    text += fmt::format("{}: writer {} does not match reader {}\n", m.writer.topic, who(m.writer), who(m.reader));
+    for (const auto& reason : m.reasons) text += "  incompatible QoS, " + reason + "\n";
+  }
+  return text + fmt::format("{} incompatible writer-reader pair(s)\n", all.size());
 }
 
 std::string Spy::endpoints_text(bool writers, bool as_json) const {
@@ -134,17 +176,20 @@ std::string Spy::endpoints_text(bool writers, bool as_json) const {
   };
   if (as_json) {
     json out = json::array();
-    for (const auto& e : all)
-      out.push_back({{"guid", e.guid}, {"participant", participant_name(e)}, {"topic", e.topic}, {"type", e.type_name},
-                     {"reliable", e.reliable}, {"transient_local", e.transient_local}, {"deadline_s", e.deadline_s}});
+    for (const auto& e : all) {
+      json entry{{"guid", e.guid}, {"participant", participant_name(e)}, {"topic", e.topic}, {"type", e.type_name}};
+      entry.update(endpoint_qos_json(e.qos));
+      out.push_back(std::move(entry));
+    }
     return out.dump(2) + "\n";
   }
   std::string text = fmt::format("{:<24} {:<24} {:<28} {:<12} {:<16} {}\n", "TOPIC", "PARTICIPANT", "TYPE",
                                  "RELIABILITY", "DURABILITY", "DEADLINE");
   for (const auto& e : all)
     text += fmt::format("{:<24} {:<24} {:<28} {:<12} {:<16} {}\n", e.topic, participant_name(e), e.type_name,
-                        e.reliable ? "reliable" : "best effort", e.transient_local ? "transient local" : "volatile",
-                        e.deadline_s > 0 ? fmt::format("{:g} ms", e.deadline_s * 1e3) : "-");
+                        e.qos.reliable ? "reliable" : "best effort",
+                        e.qos.transient_local ? "transient local" : "volatile",
+                        e.qos.deadline_s > 0 ? fmt::format("{:g} ms", e.qos.deadline_s * 1e3) : "-");
   return text + fmt::format("{} {}(s)\n", all.size(), writers ? "writer" : "reader");
 }
 

@@ -56,6 +56,8 @@ class Spy {
 
   std::string participants_text(bool json) const;
   std::string endpoints_text(bool writers, bool json) const;
+  // Every writer and reader of a topic that discovered each other but whose QoS do not match, with each reason.
+  std::string mismatches_text(bool json) const;
   // Subscribes to every selected topic whose type is known (discovered, else compiled in) and not yet tapped.
   void tap_topics();
   std::vector<TopicRow> topic_rows() const;

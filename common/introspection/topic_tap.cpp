@@ -41,8 +41,8 @@ fdds::DataReaderQos make_tap_qos(dds::Participant& participant, const std::strin
   } else {
     bool all_reliable = !writers.empty(), all_durable = !writers.empty();
     for (const EndpointEntry& w : writers) {
-      all_reliable = all_reliable && w.reliable;
-      all_durable = all_durable && w.transient_local;
+      all_reliable = all_reliable && w.qos.reliable;
+      all_durable = all_durable && w.qos.transient_local;
     }
     qos.reliability().kind = all_reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.durability().kind = all_durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;

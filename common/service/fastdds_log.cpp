@@ -15,10 +15,14 @@ namespace {
 // the SQL content filter's cleanup complaint when type objects are registered, and data that reaches a
 // participant while its reader is still being created, and the type lookup service registering a type it has
 // already registered (seen in the spy when more than one peer answers for a type it was not built with; a
-// registration that really conflicts fails the spy's own TopicTap with a reason).
+// registration that really conflicts fails the spy's own TopicTap with a reason). And another vendor's farewell:
+// a participant or endpoint of Cyclone DDS 0.10 that leaves says so with a dispose that carries its key serialized
+// (28 bytes, a parameter list) and no key hash; Fast DDS 2.9 cannot read it, logs the last three lines for each one
+// at every service, and drops the peer when its lease ends, which PeerLog says with the vendor (issue 25).
 constexpr const char* kBenign[] = {"segment_size may be insufficient", "Automatically unmatching on ~WriterProxy",
                                    "Error deleting DynamicData", "Data received when NO readers are listening",
-                                   "Another type with the same name"};
+                                   "Another type with the same name", "too large key-only data",
+                                   "Received change with no Key", "Problem getting the key of the change"};
 
 // Said once per datagram while a peer does not answer ARP (its datagrams fill the socket's send buffer; the UDP
 // transports send without blocking: deploy/qos/magfloor_qos.xml): counted, and said at most once a second.

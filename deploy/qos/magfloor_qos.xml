@@ -48,6 +48,20 @@
       </rtps>
     </participant>
 
+    <!-- This host, as the default, for a floor that another vendor's DDS joins (Cyclone DDS, RTI Connext): the types'
+         TypeInformation stays out of discovery (Fast DDS 2.9 encodes it in a form Cyclone DDS 0.10 refuses, and it
+         then drops every endpoint); peers match by type name, our spy prints from its compiled-in types. -->
+    <participant profile_name="magfloor_interop">
+      <rtps>
+        <userTransports><transport_id>magfloor_shm</transport_id><transport_id>magfloor_udp_loopback</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <propertiesPolicy><properties><property><name>magfloor.type_information</name><value>off</value></property></properties></propertiesPolicy>
+        <builtin>
+          <discovery_config><leaseDuration><sec>4</sec></leaseDuration><leaseAnnouncement><sec>1</sec></leaseAnnouncement></discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- This host only, UDP on loopback without shared memory: what processes see across hosts, and immune to the
          shared-memory port a SIGKILLed peer can leave locked for a second (Fast DDS's zombie-port recovery). -->
     <participant profile_name="magfloor_localhost_udp">

@@ -51,8 +51,11 @@ struct Options {
 };
 
 constexpr const char* kHelp = R"(commands (Fast DDS Spy's, plus health):
-  participants                   name, GUID, host, process and address of every participant
+  participants                   name, GUID, DDS vendor, whether its endpoints announced type information, host,
+                                 process and address of every participant
   writers | readers              every data writer / reader: topic, participant, type, QoS
+  mismatches                     every writer and reader of a topic whose QoS do not match, and why (a foreign
+                                 writer that offers less than the floor's readers ask for)
   topics [verbose]               topics with writers and readers; verbose adds the measured rate (Hz), instances,
                                  samples lost and where the type came from (discovered or compiled-in)
   show TOPIC [N] | show all [N]  the next N samples (default 1), field by field
@@ -94,6 +97,7 @@ class Session {
     }
     if (c == "participants") { std::cout << spy_.participants_text(o_.json); return 0; }
     if (c == "writers" || c == "readers") { std::cout << spy_.endpoints_text(c == "writers", o_.json); return 0; }
+    if (c == "mismatches") { std::cout << spy_.mismatches_text(o_.json); return 0; }
     if (c == "topics") {
       if (verbose) measure();
       std::cout << spy_.topics_text(verbose, o_.json);

@@ -7,7 +7,8 @@ magfloor_gtest(dds_contract_test SOURCES contract_test.cpp shm_cleaner_race_test
   DEPS magfloor_dds magfloor_config magfloor_test_support LABELS service TIMEOUT 180)
 add_dependencies(dds_contract_test mf-dds-peer)
 
-magfloor_gtest(topic_table_test SOURCES topic_table_test.cpp DEPS magfloor_dds magfloor_config magfloor_test_support)
+magfloor_gtest(topic_table_test SOURCES topic_table_test.cpp
+  DEPS magfloor_dds magfloor_config magfloor_introspection magfloor_test_support)
 
 # The spy and recorder tests: a peer that writes known values, one of them of a type the spy is not built with.
 magfloor_idl_library(mf_probe_idl IDLS probe.idl)

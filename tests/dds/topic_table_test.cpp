@@ -15,6 +15,7 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/topics.hpp"
 #include "common/dds/writer.hpp"
+#include "common/introspection/qos_table.hpp"
 #include "coilsPubSubTypes.h"
 #include "systemPubSubTypes.h"
 #include "tests/support/process.hpp"
@@ -153,6 +154,61 @@ TEST(TopicTable, DefaultParticipantProfileStaysOnThisHost) {
     }
   }
   EXPECT_TRUE(udp_loopback_only);
+}
+
+TEST(TopicTable, TheForeignQosTableInDocsIsTheGeneratedOne) {
+  mf::dds::load_qos_profiles(mf::dds::default_qos_file());
+  const std::string generated = mf::introspection::qos_table_markdown(mf::introspection::qos_table(load_table()));
+  std::ifstream in(std::string(MAGFLOOR_SOURCE_ROOT) + "/docs/interop/QOS.md");
+  std::stringstream committed;
+  committed << in.rdbuf();
+  EXPECT_EQ(committed.str(), generated)
+      << "docs/interop/QOS.md is not current: build/bin/magfloor-qos-table --out docs/interop/QOS.md";
+  // It says what the profiles say, e.g. the amplifiers' readers of coil targets: best effort, no DDS deadline.
+  EXPECT_NE(generated.find("| `mf/coil_targets` | `mf::msg::CoilTargets` | best effort | volatile | none | automatic |"
+                           " shared | default | keep last 1 |"),
+            std::string::npos) << generated;
+}
+
+// Another vendor's DDS joins a floor on magfloor_interop: this host only, as the default, and no TypeInformation.
+TEST(TopicTable, TheInteropProfileStaysOnThisHostAndLeavesTypeInformationOut) {
+  mf::dds::load_qos_profiles(mf::dds::default_qos_file());
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  ASSERT_EQ(eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                "magfloor_interop", qos),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  for (const auto& t : qos.transport().user_transports)
+    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t))
+      EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
+  mf::dds::ParticipantOptions o;
+  o.domain_id = test_domain_id();
+  o.profile = "magfloor_interop";
+  EXPECT_FALSE(mf::dds::Participant(o).announces_type_information());
+  o.profile = "magfloor_localhost";
+  EXPECT_TRUE(mf::dds::Participant(o).announces_type_information());
+}
+
+TEST(TopicTable, AProfilesTypeInformationPropertyIsOnOrOff) {
+  const std::string file = "/tmp/mf_type_information_" + std::to_string(test_domain_id()) + ".xml";
+  std::ofstream(file) << R"(<?xml version="1.0" encoding="UTF-8"?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <participant profile_name="maybe_types">
+    <rtps><propertiesPolicy><properties><property><name>magfloor.type_information</name><value>maybe</value>
+    </property></properties></propertiesPolicy></rtps>
+  </participant>
+</profiles>)";
+  mf::dds::ParticipantOptions o;
+  o.domain_id = test_domain_id();
+  o.qos_file = file;
+  o.profile = "maybe_types";
+  try {
+    mf::dds::Participant p(o);
+    ADD_FAILURE() << "a participant was made with magfloor.type_information 'maybe'";
+  } catch (const mf::dds::DdsError& e) {
+    EXPECT_STREQ(e.what(), "participant profile property magfloor.type_information is 'maybe': give on or off");
+  }
+  std::remove(file.c_str());
 }
 
 }  // namespace

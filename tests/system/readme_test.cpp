@@ -114,6 +114,8 @@ const std::map<std::string, Expectation>& expectations() {
       {"./magfloor spy topics verbose", {RunAs::kOnce, 0, R"(^mf/pose +mf::msg::MoverPose +1 +\d+ +\d+\.\d)"}},
       {"./magfloor spy show mf/pose --count 3", {RunAs::kOnce, 0, R"(^--- mf/pose \(mf::msg::MoverPose)"}},
       {"./magfloor spy health", {RunAs::kOnce, 0, R"(^mf/pose +\S+ +[0-9.]+ \(1000\))"}},  // the installation's rate
+      {"./magfloor spy participants", {RunAs::kOnce, 0, R"(^controller/0 +[0-9a-f.]+ +eProsima Fast DDS +announced )"}},
+      {"./magfloor spy mismatches", {RunAs::kOnce, 0, R"(^0 incompatible writer-reader pair\(s\))"}},
       {"./magfloor record --topics 'mf/pose,mf/controller/*' --out rec/",
        {RunAs::kInterrupt, 0, R"(^mf/pose: \d+ samples written, 0 dropped)"}},
   };
