@@ -8,10 +8,14 @@ namespace {
 constexpr double kInv4Pi = 0.25 / M_PI;
 
 // ln(y + R) for R = sqrt(x^2 + y^2 + z^2), without cancellation when y < 0: there y + R = (x^2 + z^2) / (R - y).
+// On the line x = z = 0 beyond the node (y < 0) ln(x^2 + z^2) is singular, but eq. 2.4 takes these terms in pairs of
+// nodes that share x and z (the two ends of one edge) with opposite signs, so the singular part cancels and the pair
+// keeps ln(|y2| / |y1|): the term returned there is its finite part, -ln(R - y). That is the field's limit on the
+// straight line that extends an edge beyond the magnet (the FieldMap's grid puts nodes exactly on such lines).
 double log_y_plus_r(double x, double y, double z, double r) {
   if (y >= 0) return std::log(y + r);
   const double num = x * x + z * z;
-  if (num <= 0) return 0.0;  // on the node's y axis below it: singular line, dropped
+  if (num <= 0) return -std::log(r - y);
   return std::log(num / (r - y));
 }
 

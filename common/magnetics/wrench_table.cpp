@@ -41,10 +41,14 @@ void catmull_rom(double t, double w[4]) {
 
 }  // namespace
 
+// The field computation's revision: a table (and the coefficients fitted to it) made by an earlier one is stale even
+// for the same parameters. 2: the edge-line term of eq. 2.4 kept (cuboid_field.cpp, issue 23).
+constexpr int kFieldRevision = 2;
+
 uint64_t MagneticsModelSpec::fingerprint() const {
   std::ostringstream s;
   s.precision(17);
-  s << "halbach " << magnets.cell_size_m << ' ' << magnets.cells_per_side << ' ' << magnets.magnet_height_m << ' '
+  s << "field " << kFieldRevision << " halbach " << magnets.cell_size_m << ' ' << magnets.cells_per_side << ' ' << magnets.magnet_height_m << ' '
     << magnets.remanence_t << " coil " << winding.outer_width_m << ' ' << winding.inner_width_m << ' '
     << winding.height_m << ' ' << winding.turns << " mesh " << mesh.across << ' ' << mesh.along << ' '
     << mesh.depth_per_interval << ' ' << mesh.depth_intervals << " com " << center_of_mass_z_m;

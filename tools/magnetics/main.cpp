@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <random>
 
 #include <CLI/CLI.hpp>
@@ -131,6 +132,14 @@ void write_report(const std::filesystem::path& file, const mm::MagneticsModelSpe
                    "against the first harmonic's sqrt(2) pi / tau = {:.1f} 1/m.\n",
                    c.kx_sign * std::exp(c.kx(-0.006)), c.ky_sign * std::exp(c.ky(-0.006)),
                    c.kz_sign * std::exp(c.kz(-0.006)), c.kz.p1 + 2 * c.kz.p2 * -0.006, std::sqrt(2.0) * M_PI / c.pole_pitch_m);
+  // What changed in the field computation and how these figures and the experiments moved: written by hand beside
+  // the report (HISTORY.md), kept in it across regenerations.
+  std::ifstream history(file.parent_path() / "HISTORY.md");
+  if (history) {
+    std::stringstream text;
+    text << history.rdbuf();
+    r += "\n" + text.str();
+  }
   std::ofstream(file) << r;
 }
 

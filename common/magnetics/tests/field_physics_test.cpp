@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/magnetics/cuboid_field.hpp"
+#include "common/magnetics/field_map.hpp"
 #include "common/magnetics/magnet_array.hpp"
 
 namespace mf::magnetics {
@@ -120,6 +121,29 @@ TEST_F(HalbachArray, MirrorSymmetries) {
     EXPECT_NEAR(bmy.y(), b.y(), 1e-9);
     EXPECT_NEAR(bmy.x(), -b.x(), 1e-9);
   }
+}
+
+// The FieldMap's nodes lie at offsets from each magnet that put many exactly on the lines that extend the magnets'
+// vertical edges: there too the map holds the array's field (up to its float storage).
+TEST_F(HalbachArray, FieldMapNodesHoldTheArraysField) {
+  FieldMapSpec map_spec;
+  map_spec.half_width_m = 0.02;
+  map_spec.z_levels_m = {-0.004, -0.001};  // below the array (its underside is z = 0)
+  const FieldMap map(array, spec, map_spec);
+  const double h = map.spacing_m();
+  const int n = static_cast<int>(std::ceil(map_spec.half_width_m / h));
+  double worst_t = 0;
+  for (double z : map_spec.z_levels_m) {
+    for (int iy = -n; iy <= n; ++iy) {
+      for (int ix = -n; ix <= n; ++ix) {
+        const V p(ix * h, iy * h, z), off(1e-9, 1e-9, 0);
+        // The array's field there as its limit from points just off the node, which lie on no edge's line.
+        const V limit = 2 * array.field(p + off) - array.field(p + 2 * off);
+        worst_t = std::max(worst_t, (map.field(p) - limit).norm());
+      }
+    }
+  }
+  EXPECT_LT(worst_t, 1e-5);  // T; the field there is some 0.2-0.6 T
 }
 
 TEST_F(HalbachArray, ArrayFieldHasNoDivergenceOrCurlBelow) {
