@@ -120,9 +120,17 @@ TEST_F(ContractTest, DeadWriterIsADeadlineMissAndAnEventWithinThreePeriods) {
   Process publisher({test_bin_path("mf-dds-peer"), "publish-targets", domain, "1"});
   ASSERT_TRUE(watcher.wait_for_output("receiving", 10s)) << watcher.output();
   std::this_thread::sleep_for(300ms);  // steady streaming
+  // Anything from start-up is not what we measure; and a miss the watcher reported in the last second (a stall of
+  // this host while streaming) holds its next report back to the second's end (RepeatLimiter, listeners.hpp), so
+  // the writer dies only a second after the last one (seen once: the event 947 ms after the kill).
   mf::msg::Event e;
-  while (events.take(e)) {
-  }  // anything from start-up is not what we measure
+  auto last_report = std::chrono::steady_clock::now() - 2s;
+  auto since_report = [&] { return std::chrono::steady_clock::now() - last_report; };
+  do {
+    while (events.take(e))
+      if (e.kind() == mf::msg::EVENT_DEADLINE_MISSED && e.source() == "watcher") last_report = std::chrono::steady_clock::now();
+    if (since_report() < 1100ms) std::this_thread::sleep_for(20ms);
+  } while (since_report() < 1100ms);
 
   const int64_t killed_ns = mf::dds::wall_ns();
   const auto killed = std::chrono::steady_clock::now();
