@@ -26,7 +26,11 @@ struct CoilWinding {
 };
 
 // Quadrature resolution: points across the winding (in s), along each side, and per depth sub-interval.
-// The default changes a wrench by under 0.5 % when refined, down to a 1 mm gap near the array's edge.
+// Refined once, the default's wrench changes (common/magnetics/mesh_convergence.hpp, deploy/magnetics/REPORT.md):
+// under the array and up to 20 mm inside its edge by under 0.4 % down to a 1 mm gap (0.02 % at 6 mm); under the
+// edge and the corner themselves, where the net force is small (0.4-0.5 N/A against 4.8 under a pole), by up to
+// 3.5 % of it at a 1 mm gap, 2 % at 2 mm and 0.2 % at 6 mm: under 0.3 % of the largest force at any gap. The
+// table (wrench_table.hpp) uses the default; what a finer mesh would change is within its interpolation error.
 struct MeshResolution {
   int across = 6;
   int along = 10;

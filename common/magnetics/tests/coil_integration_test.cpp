@@ -41,6 +41,22 @@ TEST_F(CoilWrench, ConvergesWhenTheMeshIsRefined) {
   }
 }
 
+// The worst of the study (mesh_convergence.hpp): a coil under the array's edge at a 1 mm gap, where the net force is
+// small. What coil_integration.hpp promises there: under 5 % of that force, under 0.3 % of the force under a pole.
+TEST_F(CoilWrench, UnderTheArraysEdgeAtA1mmGapTheMeshKeepsItsStatedBound) {
+  const auto fine = mesh_coil(CoilWinding{}, MeshResolution{}.refined());
+  const double edge = array.half_extent_m();
+  const Wrench pole = integrate_coil_wrench(fine, array, {0.0254, 0.0254, -0.001, 0}, com);
+  for (const CoilInMover c : {CoilInMover{edge, 0, -0.001, 0}, CoilInMover{edge, edge, -0.001, 0.3}}) {
+    const Wrench a = integrate_coil_wrench(mesh, array, c, com);
+    const Wrench b = integrate_coil_wrench(fine, array, c, com);
+    const double change_n = (a - b).head<3>().norm();
+    EXPECT_LT(change_n / b.head<3>().norm(), 0.05) << c.cx_m << " " << c.cy_m;
+    EXPECT_LT(change_n / pole.head<3>().norm(), 0.003) << c.cx_m << " " << c.cy_m;
+    EXPECT_LT((a - b).tail<3>().norm() / b.tail<3>().norm(), 0.05);
+  }
+}
+
 TEST_F(CoilWrench, LiftsUnderAPoleWithTheRightMagnitude) {
   // Under a pole, at a 6 mm gap, the centred coil pushes the mover up or down by several N/A and nothing sideways.
   const Wrench w = integrate_coil_wrench(mesh, array, {0.0254, 0.0254, -0.006, 0}, com);

@@ -1,0 +1,45 @@
+#include "common/magnetics/mesh_convergence.hpp"
+
+#include <algorithm>
+
+namespace mf::magnetics {
+
+std::vector<ConvergenceRow> mesh_convergence(const MagnetArray& array, const CoilWinding& winding,
+                                             const MeshResolution& mesh, const Eigen::Vector3d& com) {
+  const auto coarse = mesh_coil(winding, mesh);
+  const auto fine = mesh_coil(winding, mesh.refined());
+  const double edge = array.half_extent_m(), pitch = array.pole_pitch_m();
+  struct Site {
+    const char* region;
+    double x, y;
+  };
+  const Site sites[] = {{"under a pole", pitch / 2, pitch / 2},
+                        {"20 mm inside the edge", edge - 0.020, pitch / 4},
+                        {"under the edge", edge, 0.0},
+                        {"under the corner", edge, edge}};
+  std::vector<ConvergenceRow> rows;
+  double peak = 0;
+  for (const Site& s : sites) {
+    for (double gap : {0.001, 0.002, 0.006}) {
+      for (double yaw : {0.0, 0.3}) {
+        const CoilInMover c{s.x, s.y, -gap, yaw};
+        const Wrench a = integrate_coil_wrench(coarse, array, c, com);
+        const Wrench b = integrate_coil_wrench(fine, array, c, com);
+        ConvergenceRow r;
+        r.region = s.region;
+        r.gap_m = gap;
+        r.yaw_rad = yaw;
+        r.force_n_per_a = b.head<3>().norm();
+        r.force_change_pct = 100 * (a - b).head<3>().norm() / b.head<3>().norm();
+        r.torque_change_pct = 100 * (a - b).tail<3>().norm() / b.tail<3>().norm();
+        r.force_change_pct_of_peak = 100 * (a - b).head<3>().norm();  // divided by the peak below
+        peak = std::max(peak, r.force_n_per_a);
+        rows.push_back(r);
+      }
+    }
+  }
+  for (auto& r : rows) r.force_change_pct_of_peak /= peak;
+  return rows;
+}
+
+}  // namespace mf::magnetics
