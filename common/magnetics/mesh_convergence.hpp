@@ -13,18 +13,22 @@
 
 namespace mf::magnetics {
 
+// One site at one gap, the worse of the two yaws in each figure.
 struct ConvergenceRow {
   std::string region;       // "under a pole", "20 mm inside the edge", "under the edge", "under the corner"
   double gap_m = 0;         // from the array's underside to the winding's top
-  double yaw_rad = 0;       // the coil's relative yaw
   double force_n_per_a = 0;          // |F| with the refined mesh
   double force_change_pct = 0;       // |F(mesh) - F(refined)| / |F(refined)|
   double torque_change_pct = 0;      // the same for the torque
   double force_change_pct_of_peak = 0;  // |F(mesh) - F(refined)| against the largest |F| of the study
 };
 
-// Four regions x gaps of 1, 2 and 6 mm x yaw 0 and 0.3 rad.
-std::vector<ConvergenceRow> mesh_convergence(const MagnetArray& array, const CoilWinding& winding,
-                                             const MeshResolution& mesh, const Eigen::Vector3d& center_of_mass_in_mover);
+struct MeshConvergence {
+  size_t points = 0, refined_points = 0;  // of the mesh and of it refined once
+  std::vector<ConvergenceRow> rows;       // four sites x gaps of 1, 2 and 6 mm, each over yaw 0 and 0.3 rad
+};
+
+MeshConvergence mesh_convergence(const MagnetArray& array, const CoilWinding& winding, const MeshResolution& mesh,
+                                 const Eigen::Vector3d& center_of_mass_in_mover);
 
 }  // namespace mf::magnetics

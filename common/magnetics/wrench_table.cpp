@@ -48,8 +48,8 @@ constexpr int kFieldRevision = 2;
 uint64_t MagneticsModelSpec::fingerprint() const {
   std::ostringstream s;
   s.precision(17);
-  s << "field " << kFieldRevision << " halbach " << magnets.cell_size_m << ' ' << magnets.cells_per_side << ' ' << magnets.magnet_height_m << ' '
-    << magnets.remanence_t << " coil " << winding.outer_width_m << ' ' << winding.inner_width_m << ' '
+  s << "field " << kFieldRevision << " halbach " << magnets.cell_size_m << ' ' << magnets.cells_per_side << ' '
+    << magnets.magnet_height_m << ' ' << magnets.remanence_t << " coil " << winding.outer_width_m << ' ' << winding.inner_width_m << ' '
     << winding.height_m << ' ' << winding.turns << " mesh " << mesh.across << ' ' << mesh.along << ' '
     << mesh.depth_per_interval << ' ' << mesh.depth_intervals << " com " << center_of_mass_z_m;
   return fnv1a(s.str());
