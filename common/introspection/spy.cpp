@@ -3,6 +3,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <sstream>
 
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -112,34 +113,44 @@ std::vector<TopicRow> Spy::topic_rows() const {
 
 namespace {
 
-// Whether a participant's endpoints announced their types ("announced", "not announced", "some": both kinds), or
-// "-" when it has none: a foreign vendor's participant that leaves TypeInformation out shows "not announced".
-std::string type_information_text(const DomainGraph& graph, const std::string& guid_prefix) {
-  int with = 0, without = 0;
+// Whether each participant's endpoints announced their types ("announced", "not announced", "some": both kinds),
+// by GUID prefix; a participant with no endpoint is not in it ("-"). A foreign vendor's participant that leaves
+// TypeInformation out shows "not announced".
+std::map<std::string, std::string> type_information_by_participant(const DomainGraph& graph) {
+  std::map<std::string, std::pair<int, int>> counts;  // with, without
   for (const auto& all : {graph.writers(), graph.readers()})
-    for (const auto& e : all)
-      if (e.participant_guid_prefix == guid_prefix) (e.has_type_object ? with : without) += 1;
-  if (with + without == 0) return "-";
-  return without == 0 ? "announced" : with == 0 ? "not announced" : "some";
+    for (const auto& e : all) {
+      auto& [with, without] = counts[e.participant_guid_prefix];
+      (e.has_type_object ? with : without) += 1;
+    }
+  std::map<std::string, std::string> out;
+  for (const auto& [prefix, c] : counts)
+    out[prefix] = c.second == 0 ? "announced" : c.first == 0 ? "not announced" : "some";
+  return out;
 }
 
 }  // namespace
 
 std::string Spy::participants_text(bool as_json) const {
   const auto all = graph().participants();
+  const auto announced = type_information_by_participant(graph());
+  auto type_information_text = [&](const std::string& prefix) {
+    const auto it = announced.find(prefix);
+    return it == announced.end() ? std::string("-") : it->second;
+  };
   if (as_json) {
     json out = json::array();
     for (const auto& p : all)
       out.push_back({{"name", p.name}, {"guid", p.guid_prefix}, {"vendor", p.vendor}, {"host", p.host},
                      {"process", p.process}, {"user", p.user}, {"address", p.address},
-                     {"type_information", type_information_text(graph(), p.guid_prefix)}});
+                     {"type_information", type_information_text(p.guid_prefix)}});
     return out.dump(2) + "\n";
   }
   std::string text = fmt::format("{:<24} {:<38} {:<20} {:<13} {:<16} {:>8}  {}\n", "NAME", "GUID PREFIX", "VENDOR",
                                  "TYPE INFO", "HOST", "PROCESS", "ADDRESS");
   for (const auto& p : all)
     text += fmt::format("{:<24} {:<38} {:<20} {:<13} {:<16} {:>8}  {}\n", p.name.empty() ? "(unnamed)" : p.name,
-                        p.guid_prefix, p.vendor, type_information_text(graph(), p.guid_prefix), p.host, p.process,
+                        p.guid_prefix, p.vendor, type_information_text(p.guid_prefix), p.host, p.process,
                         p.address);
   return text + fmt::format("{} participant(s)\n", all.size());
 }
