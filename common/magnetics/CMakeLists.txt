@@ -1,6 +1,6 @@
 magfloor_library(magfloor_magnetics
   SOURCES cuboid_field.cpp magnet_array.cpp coil_integration.cpp mesh_convergence.cpp field_map.cpp wrench_table.cpp
-          harmonic_model.cpp harmonic_fit.cpp wrench_matrix.cpp
+          harmonic_model.cpp harmonic_fit.cpp harmonic_yaw_fit.cpp wrench_matrix.cpp
   DEPS magfloor_geometry magfloor_config_proto Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(magfloor_magnetics PRIVATE MAGFLOOR_SOURCE_ROOT="${MAGFLOOR_SOURCE_ROOT}")
 

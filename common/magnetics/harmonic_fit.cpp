@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "common/magnetics/harmonic_yaw_fit.hpp"
+
 namespace mf::magnetics {
 namespace {
 
@@ -67,19 +69,6 @@ double best_frequency(const std::vector<SeriesPoint>& pts, double u0, double tau
   return (lo + hi) / 2;
 }
 
-Quadratic fit_quadratic(const std::vector<double>& cz, const std::vector<double>& v) {
-  Eigen::MatrixXd a(cz.size(), 3);
-  Eigen::VectorXd b(cz.size());
-  for (size_t i = 0; i < cz.size(); ++i) {
-    a(static_cast<Eigen::Index>(i), 0) = 1;
-    a(static_cast<Eigen::Index>(i), 1) = cz[i];
-    a(static_cast<Eigen::Index>(i), 2) = cz[i] * cz[i];
-    b[static_cast<Eigen::Index>(i)] = v[i];
-  }
-  const Eigen::Vector3d p = a.colPivHouseholderQr().solve(b);
-  return {p[0], p[1], p[2]};
-}
-
 // Fits an edge series slice by slice (w then coefficients), then each quantity as a quadratic in cz.
 EdgeSeries fit_series(const std::vector<std::vector<SeriesPoint>>& slices, const std::vector<double>& cz, double u0,
                       double tau) {
@@ -103,6 +92,19 @@ struct Sample {
 };
 
 }  // namespace
+
+Quadratic fit_quadratic(const std::vector<double>& cz, const std::vector<double>& v) {
+  Eigen::MatrixXd a(cz.size(), 3);
+  Eigen::VectorXd b(cz.size());
+  for (size_t i = 0; i < cz.size(); ++i) {
+    a(static_cast<Eigen::Index>(i), 0) = 1;
+    a(static_cast<Eigen::Index>(i), 1) = cz[i];
+    a(static_cast<Eigen::Index>(i), 2) = cz[i] * cz[i];
+    b[static_cast<Eigen::Index>(i)] = v[i];
+  }
+  const Eigen::Vector3d p = a.colPivHouseholderQr().solve(b);
+  return {p[0], p[1], p[2]};
+}
 
 HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double com_z, const FitOptions& o) {
   HarmonicCoefficients c;
@@ -185,7 +187,7 @@ HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double com_z, 
     for (const auto& sl : slices)
       for (const auto& s : sl) {
         if (!in_center(s)) continue;
-        const Wrench m = forces_only.wrench(s.cx, s.cy, s.cz);
+        const Wrench m = forces_only.wrench(s.cx, s.cy, s.cz, RelativeYaw{});
         const double zr = s.cz - com_z;
         const double sx = s.cx < 0 ? -1 : 1, sy = s.cy < 0 ? -1 : 1;
         // Tx - (cy Fz - zr Fy) = sy dy1 Fz - dz1(cz) Fy
@@ -223,7 +225,7 @@ HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double com_z, 
         const double ax = std::abs(s.cx), ay = std::abs(s.cy);
         const double sx = s.cx < 0 ? -1 : 1, sy = s.cy < 0 ? -1 : 1;
         const double ex = M_PI * s.cx / tau, ey = M_PI * s.cy / tau;
-        const Wrench r = s.w - arms_only.wrench(s.cx, s.cy, s.cz);
+        const Wrench r = s.w - arms_only.wrench(s.cx, s.cy, s.cz, RelativeYaw{});
         if (ay > u0 && ax <= u0) {
           q1[iz].push_back({r[3], {{std::sin(ex), ay}, {}}, 1});
           q2[iz].push_back({r[4], {{std::cos(ex) * sy, ay}, {}}, 1});
@@ -243,39 +245,54 @@ HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double com_z, 
     c.t3 = fit_series(q3, czs, u0, tau);
     c.t4 = fit_series(q4, czs, u0, tau);
   }
+  fit_relative_yaw(table, czs, u0, u1, c);
   return c;
 }
 
 std::vector<FitErrorRow> fit_errors(const HarmonicModel& model, const WrenchTable& table, int cz_count) {
   const double u0 = model.coefficients().center_half_width_m, u1 = model.coefficients().edge_end_m;
-  std::vector<FitErrorRow> rows;
-  auto measure = [&](const std::string& name, int iyaw, const std::function<bool(double, double)>& keep) {
-    double se[6] = {0}, peak[6] = {0};
-    long n = 0;
+  const double deg = M_PI / 180;
+  // Peaks over every yaw: the errors of every row are in the same units.
+  double peak[6] = {0};
+  for (int iyaw = 0; iyaw < table.spec().yaw_count; ++iyaw)
     for (int iz = 0; iz < cz_count; ++iz)
       for (int iy = 0; iy < table.nxy(); ++iy)
         for (int ix = 0; ix < table.nxy(); ++ix) {
-          const double x = table.x_at(ix), y = table.x_at(iy);
-          if (std::abs(x) > u1 || std::abs(y) > u1) continue;
+          if (std::abs(table.x_at(ix)) > u1 || std::abs(table.x_at(iy)) > u1) continue;
           const Wrench truth = table.sample(ix, iy, iz, iyaw);
           for (int k = 0; k < 6; ++k) peak[k] = std::max(peak[k], std::abs(truth[k]));
-          if (!keep(std::abs(x), std::abs(y))) continue;
-          const Wrench e = truth - model.wrench(x, y, table.cz_at(iz));
-          for (int k = 0; k < 6; ++k) se[k] += e[k] * e[k];
-          ++n;
         }
-    FitErrorRow row{name, {}};
+  std::vector<FitErrorRow> rows;
+  auto measure = [&](const std::string& region, double yaw_lo_deg, double yaw_hi_deg,
+                     const std::function<bool(double, double)>& keep) {
+    double se[6] = {0};
+    long n = 0;
+    for (int iyaw = 0; iyaw < table.spec().yaw_count; ++iyaw) {
+      // The quarter turn's mirror: a yaw of 90 - psi degrees is in psi's band.
+      const double yaw = table.yaw_at(iyaw), folded_deg = std::min(yaw, M_PI / 2 - yaw) / deg;
+      if (folded_deg < yaw_lo_deg - 1e-9 || folded_deg > yaw_hi_deg + 1e-9) continue;
+      const RelativeYaw y = RelativeYaw::of(yaw);
+      for (int iz = 0; iz < cz_count; ++iz)
+        for (int iy = 0; iy < table.nxy(); ++iy)
+          for (int ix = 0; ix < table.nxy(); ++ix) {
+            const double x = table.x_at(ix), yy = table.x_at(iy);
+            if (std::abs(x) > u1 || std::abs(yy) > u1 || !keep(std::abs(x), std::abs(yy))) continue;
+            const Wrench e = table.sample(ix, iy, iz, iyaw) - model.wrench(x, yy, table.cz_at(iz), y);
+            for (int k = 0; k < 6; ++k) se[k] += e[k] * e[k];
+            ++n;
+          }
+    }
+    FitErrorRow row{region, yaw_lo_deg, yaw_hi_deg, {}};
     for (int k = 0; k < 6; ++k) row.rms_pct[k] = 100.0 * std::sqrt(se[k] / static_cast<double>(std::max(n, 1L))) / peak[k];
     rows.push_back(row);
   };
-  measure("center", 0, [&](double ax, double ay) { return ax <= u0 && ay <= u0; });
-  measure("edge", 0, [&](double ax, double ay) { return (ax > u0) != (ay > u0); });
-  measure("corner", 0, [&](double ax, double ay) { return ax > u0 && ay > u0; });
-  for (int iyaw = 0; iyaw <= table.spec().yaw_count / 2; iyaw += std::max(1, table.spec().yaw_count / 6)) {
-    char name[32];
-    std::snprintf(name, sizeof name, "yaw %.1f deg", table.yaw_at(iyaw) * 180 / M_PI);
-    measure(name, iyaw, [](double, double) { return true; });
-  }
+  const std::pair<const char*, std::function<bool(double, double)>> regions[] = {
+      {"center", [&](double ax, double ay) { return ax <= u0 && ay <= u0; }},
+      {"edge", [&](double ax, double ay) { return (ax > u0) != (ay > u0); }},
+      {"corner", [&](double ax, double ay) { return ax > u0 && ay > u0; }},
+      {"all", [](double, double) { return true; }}};
+  for (const auto& [name, keep] : regions)
+    for (const auto& [lo, hi] : {std::pair{0.0, 0.0}, {7.5, 15.0}, {22.5, 30.0}, {37.5, 45.0}}) measure(name, lo, hi, keep);
   return rows;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Fitting the harmonic model (thesis §2.4) to the ground-truth wrench table by least squares, reproducibly: the
-// same table gives the same coefficients. The fit uses the aligned (zero relative yaw) slices of the table.
+// same table gives the same coefficients. The aligned (zero relative yaw) slices of the table fit §2.4's model; the
+// others its relative-yaw terms.
 #include <string>
 #include <vector>
 
@@ -18,9 +19,12 @@ struct FitOptions {
 HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double center_of_mass_z_m,
                                         const FitOptions& options);
 
-// RMS error of the model against the table as a percentage of each component's peak, by region.
+// RMS error of the model against the table as a percentage of each component's peak (over every yaw), by region
+// and band of relative yaw (folded into 0-45 degrees by the quarter turn's mirror).
 struct FitErrorRow {
-  std::string region;     // "center", "edge", "corner", or "yaw 15 deg" (all regions)
+  std::string region;     // "center", "edge", "corner" or "all"
+  double yaw_from_deg;    // the band's yaw samples, inclusive
+  double yaw_to_deg;
   double rms_pct[6];      // Fx Fy Fz Tx Ty Tz
 };
 std::vector<FitErrorRow> fit_errors(const HarmonicModel& model, const WrenchTable& table, int cz_count);

@@ -1,7 +1,7 @@
 #pragma once
 // The real-time force and torque model of a coil under the mover (thesis §2.4, after Xu et al. [26]), fitted to
 // the ground-truth integration by common/magnetics/harmonic_fit. Per ampere, in mover coordinates, for a coil at
-// (cx, cy, cz) aligned with the mover (relative yaw is not modelled: its error is reported by the fit).
+// (cx, cy, cz) turned by a relative yaw psi against the mover.
 //
 // Nine regions by the coil centre: the centre (|cx|, |cy| <= U0), four edges and four corners.
 //  - Centre, eq. 2.8: Fx = Kx cos(ex) sin(ey), Fy = Ky sin(ex) cos(ey), Fz = Kz sin(ex) sin(ey), e = pi c / tau,
@@ -19,6 +19,17 @@
 //    rz1 and rz2 = cz - z_com + d(cz); on edges and corners four more series t1..t4 add the torque that the arms
 //    cannot (t1 to Tx, t2 to Ty, t3 to Tz on an edge of constant y; t4 to Tz in a corner, paired with f2
 //    so that Tz changes sign under the swap of x and y as the data does).
+//  - Relative yaw (beyond the thesis; issue 23). Each force harmonic of the array is the gradient of the flux it
+//    links through the coil, and a turn of the coil changes that flux by the coil's form factor along the
+//    harmonic's wave vector, the same for Fx, Fy and Fz of it. The square coil is unchanged by a quarter turn and by
+//    a mirror, so the factor is an even function of 4 psi: the aligned model's forces are scaled by gains
+//    g(psi, cz) = 1 + sum_{n=1,2} a_n(cz) (cos(4 n psi) - 1). In the centre one g serves Fx and Fy and one Fz.
+//    Where the coil overhangs the array's edge its turn changes the overhang too, so the profile across an edge
+//    changes shape, not only size: on an edge each force profile f_k becomes
+//    f_k(u, cz) + (cos 4 psi - 1) h4_k(u, cz) + (cos 8 psi - 1) h8_k(u, cz), the h on f_k's own Fourier basis (the
+//    same phase, so no more trigonometry). The corners have gains of their own. All blended by the region weights
+//    above; the torques built from the forces follow them. The flux's change with psi is a torque about the coil's own axis,
+//    Tz += Fz_aligned * sum_{n=1,2} e_n(cz) sin(4 n psi) (e_n in metres: about g'(psi) over the decay rate).
 #include <array>
 #include <filesystem>
 #include <string>
@@ -38,6 +49,34 @@ struct EdgeSeries {
   Quadratic w;                 // rad/m
   std::array<Quadratic, 7> c;  // a0, a1, b1, a2, b2, a3, b3
   double operator()(double u, double cz, double u0, double u_end) const;
+  // The series' seven basis values at u (1, then cos and sin of 1, 2, 3 times the phase); zero beyond u_end.
+  void basis(double u, double cz, double u0, double u_end, double out[7]) const;
+  double combine(const double basis[7], double cz) const;
+};
+
+// The relative-yaw terms (see above): each gain is a_1, a_2; torque_z is e_1, e_2 (m).
+using YawGain = std::array<Quadratic, 2>;
+struct RelativeYaw;
+// The yaw terms of one edge profile on that profile's basis: h4 times m4 plus h8 times m8, where (m4, m8) are
+// (cos 4 psi - 1, cos 8 psi - 1) for a force and (sin 4 psi, sin 8 psi) for the torque about the coil's axis.
+struct EdgeYawSeries {
+  std::array<Quadratic, 7> c4, c8;
+  double combine(const double basis[7], double cz, double m4, double m8) const;
+};
+struct YawTerms {
+  YawGain center_xy, center_z;       // Fx and Fy; Fz
+  YawGain corner_xy, corner_z;
+  std::array<EdgeYawSeries, 3> edge;  // of f1, f2, f3
+  YawGain torque_z;
+  Quadratic torque_xy_cos, torque_xy_sin;  // p and q (m)
+  EdgeYawSeries edge_torque_z;        // on f3's basis (N m/A per unit of the aligned lift's amplitude)
+};
+
+// cos and sin of 4 psi and 8 psi for one relative yaw psi: the same for every coil under a mover whose tilt is
+// neglected, so Gamma takes them once.
+struct RelativeYaw {
+  double c4 = 1, s4 = 0, c8 = 1, s8 = 0;
+  static RelativeYaw of(double yaw_rad);
 };
 
 struct HarmonicCoefficients {
@@ -53,6 +92,7 @@ struct HarmonicCoefficients {
   Quadratic dz1, dz2;
   EdgeSeries f1, f2, f3;            // forces on edges
   EdgeSeries t1, t2, t3, t4;        // torques on edges and corners
+  YawTerms yaw;                     // zero: the thesis's aligned model
 };
 
 class HarmonicModel {
@@ -63,8 +103,12 @@ class HarmonicModel {
   void save(const std::filesystem::path& file) const;
   std::string to_json_text() const;
 
-  // Wrench per ampere on the mover for a coil whose winding top centre is at (cx, cy, cz) in mover coordinates.
-  Wrench wrench(double cx_m, double cy_m, double cz_m) const;
+  // Wrench per ampere on the mover for a coil whose winding top centre is at (cx, cy, cz) in mover coordinates,
+  // turned by `yaw` against the mover (as CoilInMover::yaw_rad).
+  Wrench wrench(double cx_m, double cy_m, double cz_m, const RelativeYaw& yaw) const;
+  Wrench wrench(double cx_m, double cy_m, double cz_m, double relative_yaw_rad) const {
+    return wrench(cx_m, cy_m, cz_m, RelativeYaw::of(relative_yaw_rad));
+  }
   const HarmonicCoefficients& coefficients() const { return c_; }
 
  private:

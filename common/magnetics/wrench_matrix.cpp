@@ -7,10 +7,13 @@ namespace mf::magnetics {
 void harmonic_wrench_matrix(const HarmonicModel& model, const MoverPoseInGlobal& pose, const CoilSet& coils,
                             WrenchMatrix& gamma) {
   const Eigen::Matrix3d r = mf::geometry::rotation_xyz(pose.alpha_rad, pose.beta_rad, pose.gamma_rad);
+  // Every coil is aligned with the global axes, so each is turned by -gamma against the mover (tilt neglected, as
+  // in the plant's table_coil_wrench).
+  const RelativeYaw yaw = RelativeYaw::of(-pose.gamma_rad);
   gamma.setZero();
   for (int i = 0; i < coils.count; ++i) {
     const Eigen::Vector3d c = mf::geometry::global_to_mover(r, pose.position_m, coils.position_in_global.col(i));  // eq. 2.1
-    gamma.col(i) = model.wrench(c.x(), c.y(), c.z());
+    gamma.col(i) = model.wrench(c.x(), c.y(), c.z(), yaw);
   }
 }
 

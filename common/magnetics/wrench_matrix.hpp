@@ -23,7 +23,7 @@ struct CoilSet {
   Eigen::Matrix<double, 3, kMaxActiveCoils> position_in_global = Eigen::Matrix<double, 3, kMaxActiveCoils>::Zero();
 };
 
-// Gamma from the real-time harmonic model: what the controller uses.
+// Gamma from the real-time harmonic model, relative yaw included: what the controller uses.
 void harmonic_wrench_matrix(const HarmonicModel& model, const MoverPoseInGlobal& pose, const CoilSet& coils,
                             WrenchMatrix& gamma);
 

@@ -125,15 +125,37 @@ void write_report(const std::filesystem::path& file, const mm::MagneticsModelSpe
   r += "200 random coil placements (|cx|, |cy| < 210 mm, cz 0.5-8.5 mm below the array, any yaw). Error as % of the component's peak.\n\n";
   r += "| | Fx | Fy | Fz | Tx | Ty | Tz |\n|---|---|---|---|---|---|---|\n";
   r += row("RMS", acc.rms_pct) + row("max", acc.max_pct);
-  r += "\n## Harmonic model against the ground truth\n\nRMS error as % of the component's peak, cz 0.5-8.5 mm, by region "
-       "(aligned coils), then over all regions by relative yaw (the model does not model yaw).\n\n";
-  r += "| region | Fx | Fy | Fz | Tx | Ty | Tz |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& e : mm::fit_errors(model, table, 9)) r += row(e.region, e.rms_pct);
+  r += "\n## Harmonic model against the ground truth\n\nRMS error as % of the component's peak (over every yaw), cz "
+       "0.5-8.5 mm, by region and by band of the coil's yaw relative to the mover (folded into 0-45 deg: a coil turned "
+       "by 90 - psi is one turned by psi). The thesis's model is for aligned coils; ours adds relative yaw "
+       "(common/magnetics/harmonic_model.hpp).\n\n";
+  r += "| region | yaw deg | Fx | Fy | Fz | Tx | Ty | Tz |\n|---|---|---|---|---|---|---|---|\n";
+  auto band = [](const mm::FitErrorRow& e) {
+    return e.yaw_from_deg == e.yaw_to_deg ? fmt::format("{:.0f}", e.yaw_from_deg)
+                                          : fmt::format("{:.1f}-{:.0f}", e.yaw_from_deg, e.yaw_to_deg);
+  };
+  for (const auto& e : mm::fit_errors(model, table, 9)) r += row(e.region + " | " + band(e), e.rms_pct);
+  mm::HarmonicCoefficients aligned_only = model.coefficients();
+  aligned_only.yaw = {};
+  r += "\nThe same without the yaw terms (§2.4's model as the thesis has it), all regions:\n\n";
+  r += "| region | yaw deg | Fx | Fy | Fz | Tx | Ty | Tz |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& e : mm::fit_errors(mm::HarmonicModel(aligned_only), table, 9))
+    if (e.region == "all") r += row(e.region + " | " + band(e), e.rms_pct);
   const auto& c = model.coefficients();
   r += fmt::format("\nCentre amplitudes at a 6 mm gap: Kx {:.3f}, Ky {:.3f}, Kz {:.3f} N/A; decay {:.1f} 1/m (Kz), "
                    "against the first harmonic's sqrt(2) pi / tau = {:.1f} 1/m.\n",
                    c.kx_sign * std::exp(c.kx(-0.006)), c.ky_sign * std::exp(c.ky(-0.006)),
                    c.kz_sign * std::exp(c.kz(-0.006)), c.kz.p1 + 2 * c.kz.p2 * -0.006, std::sqrt(2.0) * M_PI / c.pole_pitch_m);
+  const mm::RelativeYaw turned = mm::RelativeYaw::of(M_PI / 4), midway = mm::RelativeYaw::of(M_PI / 8);
+  auto gain = [](const mm::YawGain& a, const mm::RelativeYaw& y) {
+    return 1 + a[0](-0.006) * (y.c4 - 1) + a[1](-0.006) * (y.c8 - 1);
+  };
+  r += fmt::format("Relative yaw at a 6 mm gap: a coil turned 45 deg gives, of its aligned forces, in the centre {:.3f} "
+                   "(Fx, Fy) and {:.3f} (Fz), in a corner {:.3f} and {:.3f}; on the edges the profiles change shape "
+                   "(h4, h8 in the coefficients). Turned 22.5 deg, a torque about its axis of {:.2f} mm times its aligned Fz.\n",
+                   gain(c.yaw.center_xy, turned), gain(c.yaw.center_z, turned), gain(c.yaw.corner_xy, turned),
+                   gain(c.yaw.corner_z, turned),
+                   1e3 * (c.yaw.torque_z[0](-0.006) * midway.s4 + c.yaw.torque_z[1](-0.006) * midway.s8));
   // What changed in the field computation and how these figures and the experiments moved: written by hand beside
   // the report (HISTORY.md), kept in it across regenerations.
   std::ifstream history(file.parent_path() / "HISTORY.md");

@@ -58,11 +58,40 @@ TEST(HarmonicModel, KeepsTheMirrorSymmetriesOfTheArray) {
   // x -> -x: Fx, Ty, Tz even; Fy, Fz, Tx odd. y -> -y: Fy, Tx, Tz even; Fx, Fz, Ty odd.
   const double even_x[6] = {1, -1, -1, -1, 1, 1}, even_y[6] = {-1, 1, -1, 1, -1, 1};
   for (const auto& [x, y] : {std::pair{0.03, 0.05}, {0.15, 0.02}, {0.2, 0.17}, {0.05, 0.13}}) {
-    const Wrench w = m.wrench(x, y, -0.006), wx = m.wrench(-x, y, -0.006), wy = m.wrench(x, -y, -0.006);
+    const Wrench w = m.wrench(x, y, -0.006, 0.0), wx = m.wrench(-x, y, -0.006, 0.0), wy = m.wrench(x, -y, -0.006, 0.0);
     for (int k = 0; k < 6; ++k) {
       EXPECT_NEAR(wx[k], even_x[k] * w[k], 1e-12) << k;
       EXPECT_NEAR(wy[k], even_y[k] * w[k], 1e-12) << k;
     }
+  }
+}
+
+// Turned, the array's mirrors turn the coil the other way: W(-x, y, psi) = M_x W(x, y, -psi) and the same in y; and the
+// square coil repeats every quarter turn. Every yaw term must keep both, on the centre, edges and corners.
+TEST(HarmonicModel, RelativeYawKeepsTheArraysMirrorsAndTheCoilsQuarterTurn) {
+  const HarmonicModel m = committed();
+  const double even_x[6] = {1, -1, -1, -1, 1, 1}, even_y[6] = {-1, 1, -1, 1, -1, 1};
+  for (const auto& [x, y] : {std::pair{0.03, 0.05}, {0.15, 0.02}, {0.2, 0.17}, {0.05, 0.13}, {0.117, 0.03}})
+    for (const double yaw : {0.1, 0.3, 0.6, -0.45}) {
+      const Wrench w = m.wrench(x, y, -0.006, yaw), wx = m.wrench(-x, y, -0.006, -yaw), wy = m.wrench(x, -y, -0.006, -yaw);
+      const Wrench quarter = m.wrench(x, y, -0.006, yaw + M_PI / 2);
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_NEAR(wx[k], even_x[k] * w[k], 1e-9) << x << "," << y << " yaw " << yaw << " component " << k;
+        EXPECT_NEAR(wy[k], even_y[k] * w[k], 1e-9) << x << "," << y << " yaw " << yaw << " component " << k;
+        EXPECT_NEAR(quarter[k], w[k], 1e-9) << x << "," << y << " yaw " << yaw << " component " << k;
+      }
+    }
+}
+
+// Aligned, the yaw terms vanish: the model is §2.4's, with the same coefficients.
+TEST(HarmonicModel, AlignedItIsTheThesisModel) {
+  const HarmonicModel m = committed();
+  HarmonicCoefficients aligned_only = m.coefficients();
+  aligned_only.yaw = {};
+  const HarmonicModel aligned(aligned_only);
+  for (const auto& [x, y] : {std::pair{0.03, 0.05}, {0.15, 0.02}, {0.2, 0.17}, {0.117, 0.119}}) {
+    EXPECT_EQ(m.wrench(x, y, -0.006, 0.0), aligned.wrench(x, y, -0.006, 0.0)) << x << "," << y;
+    EXPECT_GT((m.wrench(x, y, -0.006, 0.5) - aligned.wrench(x, y, -0.006, 0.5)).norm(), 1e-3) << x << "," << y;
   }
 }
 
@@ -74,8 +103,8 @@ TEST(HarmonicModel, IsContinuousAcrossRegionBoundaries) {
   for (const double cz : {-0.003, -0.0045, -0.006}) {
     for (const double other : {0.0, 0.0381, u0, 0.19}) {
       for (const double boundary : {u0, u0 + 0.006}) {
-        const Wrench a = m.wrench(boundary - 1e-7, other, cz), b = m.wrench(boundary + 1e-7, other, cz);
-        const Wrench c = m.wrench(other, boundary - 1e-7, cz), d = m.wrench(other, boundary + 1e-7, cz);
+        const Wrench a = m.wrench(boundary - 1e-7, other, cz, 0.3), b = m.wrench(boundary + 1e-7, other, cz, 0.3);
+        const Wrench c = m.wrench(other, boundary - 1e-7, cz, 0.3), d = m.wrench(other, boundary + 1e-7, cz, 0.3);
         EXPECT_LT((a - b).norm(), 1e-4 * (1 + a.norm())) << "x across " << boundary << " at y " << other << " cz " << cz;
         EXPECT_LT((c - d).norm(), 1e-4 * (1 + c.norm())) << "y across " << boundary << " at x " << other << " cz " << cz;
       }
@@ -88,10 +117,11 @@ TEST(HarmonicModel, CentreFollowsEquation28) {
   const auto& c = m.coefficients();
   const double cz = -0.006, tau = c.pole_pitch_m;
   const double kz = c.kz_sign * std::exp(c.kz(cz));
-  const Wrench w = m.wrench(0.01, 0.03, cz);
-  EXPECT_DOUBLE_EQ(w[2], kz * std::sin(M_PI * 0.01 / tau) * std::sin(M_PI * 0.03 / tau));
+  const Wrench w = m.wrench(0.01, 0.03, cz, 0.0);
+  // To the single-precision trigonometry the model uses (1e-7, far below its fit error).
+  EXPECT_NEAR(w[2], kz * std::sin(M_PI * 0.01 / tau) * std::sin(M_PI * 0.03 / tau), 1e-6 * std::abs(kz));
   // Deeper coils feel less: exponential decay.
-  EXPECT_LT(std::abs(m.wrench(0.0254, 0.0254, -0.008)[2]), std::abs(m.wrench(0.0254, 0.0254, -0.004)[2]));
+  EXPECT_LT(std::abs(m.wrench(0.0254, 0.0254, -0.008, 0.0)[2]), std::abs(m.wrench(0.0254, 0.0254, -0.004, 0.0)[2]));
 }
 
 // The prototype's 8 x 8 coils at 76.2 mm (§3.1), the ones inside the 16 in. activation square (§4.3).
@@ -152,7 +182,7 @@ TEST(WrenchMatrix, ColumnsAreTheModelInMoverCoordinates) {
   const Eigen::Matrix3d r = mf::geometry::rotation_xyz(pose.alpha_rad, 0, pose.gamma_rad);
   for (int i = 0; i < 2; ++i) {
     const Eigen::Vector3d c = r.transpose() * (coils.position_in_global.col(i) - pose.position_m);
-    EXPECT_TRUE(gamma.col(i).isApprox(m.wrench(c.x(), c.y(), c.z())));
+    EXPECT_TRUE(gamma.col(i).isApprox(m.wrench(c.x(), c.y(), c.z(), -pose.gamma_rad)));
   }
   EXPECT_TRUE(gamma.rightCols(kMaxActiveCoils - 2).isZero());
 }

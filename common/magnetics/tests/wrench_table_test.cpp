@@ -98,18 +98,24 @@ TEST_F(WrenchTableTest, FitRegeneratesTheCommittedCoefficientsBitForBit) {
 
 TEST_F(WrenchTableTest, HarmonicModelMeetsItsAccuracyTargets) {
   const HarmonicModel model = HarmonicModel::load(default_harmonic_model_path());
+  // At every band of relative yaw (the thesis's aligned model erred by up to 8 % of the peak at 45 degrees).
   for (const auto& row : fit_errors(model, *table_, 9)) {
-    const double limit = row.region == "center" ? 3.0 : row.region == "edge" ? 8.0 : row.region == "corner" ? 8.0 : 100;
-    for (int k = 0; k < 6; ++k) EXPECT_LT(row.rms_pct[k], limit) << row.region << " component " << k;
+    const double limit = row.region == "corner" ? 4.0 : 3.0;
+    for (int k = 0; k < 6; ++k)
+      EXPECT_LT(row.rms_pct[k], limit) << row.region << " yaw " << row.yaw_from_deg << "-" << row.yaw_to_deg << " component " << k;
   }
 }
 
-// Currents from the controller's model, applied to the ground truth: the lift the plant will feel. Aligned, the
-// model is right to a few per cent; turned 30 degrees over the coils (which the model does not know) it lifts
-// noticeably less, the mismatch the z integrator has to make up (§4.1) -- but not so much that it cannot.
-TEST_F(WrenchTableTest, ModelCurrentsLiftTheTrueMover) {
+// Currents from the controller's model, applied to the ground truth: the lift the plant will feel, at the site
+// between two coils where the spins turn (§6.4). The model knows relative yaw, so at every yaw of the quarter turn
+// it lifts what it meant to; without its yaw terms (§2.4's model) it lifts a sixth less at 30 degrees, the sag the z
+// integrator had to make up in every spin.
+TEST_F(WrenchTableTest, ModelCurrentsLiftTheTrueMoverAtEveryYaw) {
   const HarmonicModel model = HarmonicModel::load(default_harmonic_model_path());
-  auto true_lift = [&](double yaw) {
+  HarmonicCoefficients aligned_only = model.coefficients();
+  aligned_only.yaw = {};
+  const HarmonicModel aligned(aligned_only);
+  auto true_lift = [&](const HarmonicModel& m, double yaw) {
     MoverPoseInGlobal pose;
     pose.position_m = {0, -0.0381, 0.006};
     pose.gamma_rad = yaw;
@@ -121,7 +127,7 @@ TEST_F(WrenchTableTest, ModelCurrentsLiftTheTrueMover) {
         if (std::abs(cm.x()) <= 0.2032 && std::abs(cm.y()) <= 0.2032) coils.position_in_global.col(coils.count++) = c;
       }
     WrenchMatrix g_model, g_true;
-    harmonic_wrench_matrix(model, pose, coils, g_model);
+    harmonic_wrench_matrix(m, pose, coils, g_model);
     table_wrench_matrix(*table_, pose, coils, g_true);
     Wrench lift;
     lift << 0, 0, 65, 0, 0, 0;
@@ -129,10 +135,10 @@ TEST_F(WrenchTableTest, ModelCurrentsLiftTheTrueMover) {
     const Eigen::VectorXd i = g.transpose() * (g * g.transpose()).ldlt().solve(lift);  // eq. 4.6
     return (g_true.leftCols(coils.count) * i)[2];
   };
-  EXPECT_NEAR(true_lift(0), 65.0, 65.0 * 0.03);
-  const double turned = true_lift(M_PI / 6);
-  EXPECT_LT(turned, 65.0 * 0.97);
-  EXPECT_GT(turned, 65.0 * 0.75);
+  for (int deg = 0; deg <= 45; deg += 5)
+    EXPECT_NEAR(true_lift(model, deg * M_PI / 180), 65.0, 65.0 * 0.03) << deg << " deg";
+  EXPECT_NEAR(true_lift(aligned, 0), 65.0, 65.0 * 0.03);
+  EXPECT_LT(true_lift(aligned, M_PI / 6), 65.0 * 0.9);
 }
 
 }  // namespace
