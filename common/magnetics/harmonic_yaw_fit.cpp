@@ -10,8 +10,7 @@ namespace {
 
 // The relative-yaw gains (harmonic_model.hpp): per cz slice and region, the gain of each force at each yaw sample
 // against the aligned ones (least squares over the region's coils, table against table), then a_1, a_2 by least
-// squares over the yaw samples; each then a quadratic in cz. The torque about the coil's axis is fitted in the
-// centre, where the array's harmonics are cleanest, against the aligned model's lift times sin(4 n psi).
+// squares over the yaw samples; each then a quadratic in cz.
 enum GainIndex { kCenterXy, kCenterZ, kCornerXy, kCornerZ, kGainCount };
 
 struct GainSums {
@@ -43,109 +42,121 @@ std::array<GainSums, kGainCount> gain_sums(const WrenchTable& table, int icz, in
   return g;
 }
 
+using Normal14 = Eigen::Matrix<double, 14, 14>;
+using Row14 = Eigen::Matrix<double, 14, 1>;
+
+bool on_an_edge(double ax, double ay, double u0) { return (ax > u0) != (ay > u0); }
+
+// Calls visit(ix, iy, x_m, y_m, yaw) for the table's xy samples within u1 where keep(|x|, |y|), at every yaw sample
+// but the aligned one.
+template <class Keep, class Visit>
+void for_each_turned_sample(const WrenchTable& table, double u1, Keep keep, Visit visit) {
+  for (int iyaw = 1; iyaw < table.spec().yaw_count; ++iyaw) {
+    const RelativeYaw yaw = RelativeYaw::of(table.yaw_at(iyaw));
+    for (int iy = 0; iy < table.nxy(); ++iy)
+      for (int ix = 0; ix < table.nxy(); ++ix) {
+        const double x = table.x_at(ix), y = table.x_at(iy);
+        if (std::abs(x) > u1 || std::abs(y) > u1 || !keep(std::abs(x), std::abs(y))) continue;
+        visit(ix, iy, x, y, iyaw, yaw);
+      }
+  }
+}
+
+// One least-squares row on a profile's basis: amplitude * (m4, m8) * basis.
+Row14 yaw_basis_row(double amplitude, double m4, double m8, const double basis[7]) {
+  Row14 row;
+  for (int m = 0; m < 7; ++m) {
+    row[m] = amplitude * m4 * basis[m];
+    row[7 + m] = amplitude * m8 * basis[m];
+  }
+  return row;
+}
+
+// An EdgeYawSeries from its 14 coefficients per slice (h4 then h8), each a quadratic in cz.
+EdgeYawSeries yaw_series_over_cz(const std::vector<double>& czs, const std::array<std::vector<double>, 14>& coeff) {
+  EdgeYawSeries e;
+  for (int m = 0; m < 7; ++m) {
+    e.c4[m] = fit_quadratic(czs, coeff[m]);
+    e.c8[m] = fit_quadratic(czs, coeff[7 + m]);
+  }
+  return e;
+}
+
 // The edges' yaw terms h4_k, h8_k: per slice, the change of each force from the aligned one at every yaw sample,
 // on the edge points, by linear least squares on f_k's basis at its fitted frequency (the amplitudes along the edge
 // as in the aligned fit); then each coefficient a quadratic in cz.
 void fit_edge_yaw_series(const WrenchTable& table, const std::vector<double>& czs, double u0, double u1,
                          HarmonicCoefficients& c) {
-  using Normal = Eigen::Matrix<double, 14, 14>;
-  using Row = Eigen::Matrix<double, 14, 1>;
   const EdgeSeries* f[3] = {&c.f1, &c.f2, &c.f3};
   std::array<std::array<std::vector<double>, 14>, 3> coeff;
   const double tau = c.pole_pitch_m;
   for (size_t iz = 0; iz < czs.size(); ++iz) {
+    const int icz = static_cast<int>(iz);
     const double cz = czs[iz];
     const double kx = c.kx_sign * std::exp(c.kx(cz)), ky = c.ky_sign * std::exp(c.ky(cz)), kz = c.kz_sign * std::exp(c.kz(cz));
-    std::array<Normal, 3> ata;
-    std::array<Row, 3> atb;
+    std::array<Normal14, 3> ata;
+    std::array<Row14, 3> atb;
     for (int k = 0; k < 3; ++k) {
       ata[k].setZero();
       atb[k].setZero();
     }
-    for (int iyaw = 1; iyaw < table.spec().yaw_count; ++iyaw) {
-      const RelativeYaw y = RelativeYaw::of(table.yaw_at(iyaw));
-      for (int iy = 0; iy < table.nxy(); ++iy)
-        for (int ix = 0; ix < table.nxy(); ++ix) {
-          const double x = table.x_at(ix), yy = table.x_at(iy), ax = std::abs(x), ay = std::abs(yy);
-          if (ax > u1 || ay > u1 || (ax > u0) == (ay > u0)) continue;  // edges only
-          const Wrench change = table.sample(ix, iy, static_cast<int>(iz), iyaw) - table.sample(ix, iy, static_cast<int>(iz), 0);
-          const double sx = x < 0 ? -1 : 1, sy = yy < 0 ? -1 : 1;
-          const double ex = M_PI * x / tau, ey = M_PI * yy / tau;
-          // (force index, amplitude along the edge) for f1, f2, f3; u across the edge.
-          const bool edge_y = ay > u0;
-          const double u = edge_y ? ay : ax;
-          const std::pair<int, double> target[3] = {
-              edge_y ? std::pair{0, kx * std::cos(ex) * sy} : std::pair{1, ky * std::cos(ey) * sx},
-              edge_y ? std::pair{1, ky * std::sin(ex)} : std::pair{0, kx * std::sin(ey)},
-              edge_y ? std::pair{2, kz * std::sin(ex) * sy} : std::pair{2, kz * std::sin(ey) * sx}};
-          for (int k = 0; k < 3; ++k) {
-            double basis[7];
-            f[k]->basis(u, cz, u0, u1, basis);
-            Row row;
-            for (int m = 0; m < 7; ++m) {
-              row[m] = target[k].second * (y.c4 - 1) * basis[m];
-              row[7 + m] = target[k].second * (y.c8 - 1) * basis[m];
-            }
-            ata[k] += row * row.transpose();
-            atb[k] += row * change[target[k].first];
-          }
-        }
-    }
+    auto edges = [u0](double ax, double ay) { return on_an_edge(ax, ay, u0); };
+    for_each_turned_sample(table, u1, edges, [&](int ix, int iy, double x, double yy, int iyaw, const RelativeYaw& y) {
+      const Wrench change = table.sample(ix, iy, icz, iyaw) - table.sample(ix, iy, icz, 0);
+      const double sx = x < 0 ? -1 : 1, sy = yy < 0 ? -1 : 1;
+      const double ex = M_PI * x / tau, ey = M_PI * yy / tau;
+      // (force index, amplitude along the edge) for f1, f2, f3; u across the edge.
+      const bool edge_y = std::abs(yy) > u0;
+      const double u = edge_y ? std::abs(yy) : std::abs(x);
+      const std::pair<int, double> target[3] = {
+          edge_y ? std::pair{0, kx * std::cos(ex) * sy} : std::pair{1, ky * std::cos(ey) * sx},
+          edge_y ? std::pair{1, ky * std::sin(ex)} : std::pair{0, kx * std::sin(ey)},
+          edge_y ? std::pair{2, kz * std::sin(ex) * sy} : std::pair{2, kz * std::sin(ey) * sx}};
+      for (int k = 0; k < 3; ++k) {
+        double basis[7];
+        f[k]->basis(u, cz, u0, u1, basis);
+        const Row14 row = yaw_basis_row(target[k].second, y.c4 - 1, y.c8 - 1, basis);
+        ata[k] += row * row.transpose();
+        atb[k] += row * change[target[k].first];
+      }
+    });
     for (int k = 0; k < 3; ++k) {
-      const Row h = ata[k].ldlt().solve(atb[k]);
+      const Row14 h = ata[k].ldlt().solve(atb[k]);
       for (int m = 0; m < 14; ++m) coeff[k][m].push_back(h[m]);
     }
   }
-  for (int k = 0; k < 3; ++k)
-    for (int m = 0; m < 7; ++m) {
-      c.yaw.edge[k].c4[m] = fit_quadratic(czs, coeff[k][m]);
-      c.yaw.edge[k].c8[m] = fit_quadratic(czs, coeff[k][7 + m]);
-    }
+  for (int k = 0; k < 3; ++k) c.yaw.edge[k] = yaw_series_over_cz(czs, coeff[k]);
 }
 
 // The edges' torque about the coil's axis: what the model so far misses of Tz's change with yaw on the edge points,
 // on f3's basis times sin(4 psi) and sin(8 psi), by linear least squares per slice; then quadratics in cz.
 void fit_edge_own_torque(const WrenchTable& table, const std::vector<double>& czs, double u0, double u1,
                          HarmonicCoefficients& c) {
-  using Normal = Eigen::Matrix<double, 14, 14>;
-  using Row = Eigen::Matrix<double, 14, 1>;
   const HarmonicModel so_far(c);
   std::array<std::vector<double>, 14> coeff;
   const double tau = c.pole_pitch_m;
   for (size_t iz = 0; iz < czs.size(); ++iz) {
     const int icz = static_cast<int>(iz);
     const double cz = czs[iz], kz = c.kz_sign * std::exp(c.kz(cz));
-    Normal ata = Normal::Zero();
-    Row atb = Row::Zero();
-    for (int iyaw = 1; iyaw < table.spec().yaw_count; ++iyaw) {
-      const RelativeYaw y = RelativeYaw::of(table.yaw_at(iyaw));
-      for (int iy = 0; iy < table.nxy(); ++iy)
-        for (int ix = 0; ix < table.nxy(); ++ix) {
-          const double x = table.x_at(ix), yy = table.x_at(iy), ax = std::abs(x), ay = std::abs(yy);
-          if (ax > u1 || ay > u1 || (ax > u0) == (ay > u0)) continue;  // edges only
-          const double missed = (table.sample(ix, iy, icz, iyaw)[5] - table.sample(ix, iy, icz, 0)[5]) -
-                                (so_far.wrench(x, yy, cz, y)[5] - so_far.wrench(x, yy, cz, RelativeYaw{})[5]);
-          const bool edge_y = ay > u0;
-          const double amplitude = edge_y ? kz * std::sin(M_PI * x / tau) * (yy < 0 ? -1 : 1)
-                                          : kz * std::sin(M_PI * yy / tau) * (x < 0 ? -1 : 1);
-          double basis[7];
-          c.f3.basis(edge_y ? ay : ax, cz, u0, u1, basis);
-          Row row;
-          for (int m = 0; m < 7; ++m) {
-            row[m] = amplitude * y.s4 * basis[m];
-            row[7 + m] = amplitude * y.s8 * basis[m];
-          }
-          ata += row * row.transpose();
-          atb += row * missed;
-        }
-    }
-    const Row h = ata.ldlt().solve(atb);
+    Normal14 ata = Normal14::Zero();
+    Row14 atb = Row14::Zero();
+    auto edges = [u0](double ax, double ay) { return on_an_edge(ax, ay, u0); };
+    for_each_turned_sample(table, u1, edges, [&](int ix, int iy, double x, double yy, int iyaw, const RelativeYaw& y) {
+      const double missed = (table.sample(ix, iy, icz, iyaw)[5] - table.sample(ix, iy, icz, 0)[5]) -
+                            (so_far.wrench(x, yy, cz, y)[5] - so_far.wrench(x, yy, cz, RelativeYaw{})[5]);
+      const bool edge_y = std::abs(yy) > u0;
+      const double amplitude = edge_y ? kz * std::sin(M_PI * x / tau) * (yy < 0 ? -1 : 1)
+                                      : kz * std::sin(M_PI * yy / tau) * (x < 0 ? -1 : 1);
+      double basis[7];
+      c.f3.basis(edge_y ? std::abs(yy) : std::abs(x), cz, u0, u1, basis);
+      const Row14 row = yaw_basis_row(amplitude, y.s4, y.s8, basis);
+      ata += row * row.transpose();
+      atb += row * missed;
+    });
+    const Row14 h = ata.ldlt().solve(atb);
     for (int m = 0; m < 14; ++m) coeff[m].push_back(h[m]);
   }
-  for (int m = 0; m < 7; ++m) {
-    c.yaw.edge_torque_z.c4[m] = fit_quadratic(czs, coeff[m]);
-    c.yaw.edge_torque_z.c8[m] = fit_quadratic(czs, coeff[7 + m]);
-  }
+  c.yaw.edge_torque_z = yaw_series_over_cz(czs, coeff);
 }
 
 // p and q of the own torque about the horizontal axes, in the centre: what the model so far misses of Tx and Ty,
@@ -160,19 +171,14 @@ void fit_horizontal_own_torque(const WrenchTable& table, const std::vector<doubl
     const int icz = static_cast<int>(iz);
     Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
     Eigen::Vector2d atb = Eigen::Vector2d::Zero();
-    for (int iyaw = 1; iyaw < table.spec().yaw_count; ++iyaw) {
-      const RelativeYaw y = RelativeYaw::of(table.yaw_at(iyaw));
-      for (int iy = 0; iy < table.nxy(); ++iy)
-        for (int ix = 0; ix < table.nxy(); ++ix) {
-          const double x = table.x_at(ix), yy = table.x_at(iy);
-          if (std::abs(x) > u0 || std::abs(yy) > u0) continue;
-          const Wrench f0 = aligned.wrench(x, yy, czs[iz], RelativeYaw{});
-          const Wrench missed = table.sample(ix, iy, icz, iyaw) - so_far.wrench(x, yy, czs[iz], y);
-          const Eigen::Vector2d row_x((y.c4 - 1) * f0[1], y.s4 * f0[0]), row_y(-(y.c4 - 1) * f0[0], y.s4 * f0[1]);
-          ata += row_x * row_x.transpose() + row_y * row_y.transpose();
-          atb += row_x * missed[3] + row_y * missed[4];
-        }
-    }
+    auto centre = [u0](double ax, double ay) { return ax <= u0 && ay <= u0; };
+    for_each_turned_sample(table, u0, centre, [&](int ix, int iy, double x, double yy, int iyaw, const RelativeYaw& y) {
+      const Wrench f0 = aligned.wrench(x, yy, czs[iz], RelativeYaw{});
+      const Wrench missed = table.sample(ix, iy, icz, iyaw) - so_far.wrench(x, yy, czs[iz], y);
+      const Eigen::Vector2d row_x((y.c4 - 1) * f0[1], y.s4 * f0[0]), row_y(-(y.c4 - 1) * f0[0], y.s4 * f0[1]);
+      ata += row_x * row_x.transpose() + row_y * row_y.transpose();
+      atb += row_x * missed[3] + row_y * missed[4];
+    });
     const Eigen::Vector2d pq = ata.ldlt().solve(atb);
     ps.push_back(pq[0]);
     qs.push_back(pq[1]);
@@ -181,13 +187,37 @@ void fit_horizontal_own_torque(const WrenchTable& table, const std::vector<doubl
   c.yaw.torque_xy_sin = fit_quadratic(czs, qs);
 }
 
+// e_1, e_2 of the torque about the coil's axis, in the centre, where the array's harmonics are cleanest: what the
+// gains leave of Tz against the aligned model's lift times sin(4 n psi), per slice; then quadratics in cz.
+void fit_center_own_torque(const WrenchTable& table, const std::vector<double>& czs, double u0,
+                           HarmonicCoefficients& c) {
+  HarmonicCoefficients aligned_only = c;
+  aligned_only.yaw = {};
+  const HarmonicModel scaled(c), aligned(aligned_only);
+  std::array<std::vector<double>, 2> e_z;
+  for (size_t iz = 0; iz < czs.size(); ++iz) {
+    const int icz = static_cast<int>(iz);
+    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
+    auto centre = [u0](double ax, double ay) { return ax <= u0 && ay <= u0; };
+    for_each_turned_sample(table, u0, centre, [&](int ix, int iy, double x, double yy, int iyaw, const RelativeYaw& y) {
+      const double fz0 = aligned.wrench(x, yy, czs[iz], RelativeYaw{})[2];
+      const double residual = table.sample(ix, iy, icz, iyaw)[5] - scaled.wrench(x, yy, czs[iz], y)[5];
+      const Eigen::Vector2d row(fz0 * y.s4, fz0 * y.s8);
+      ata += row * row.transpose();
+      atb += row * residual;
+    });
+    const Eigen::Vector2d e = ata.ldlt().solve(atb);
+    for (int n = 0; n < 2; ++n) e_z[n].push_back(e[n]);
+  }
+  for (int n = 0; n < 2; ++n) c.yaw.torque_z[n] = fit_quadratic(czs, e_z[n]);
+}
+
 }  // namespace
 
 void fit_relative_yaw(const WrenchTable& table, const std::vector<double>& czs, double u0, double u1,
                       HarmonicCoefficients& c) {
-  const HarmonicModel gains_only(c);  // yaw terms still zero: the aligned model
   std::array<std::array<std::vector<double>, 2>, kGainCount> a;
-  std::array<std::vector<double>, 2> e_z;
   for (size_t iz = 0; iz < czs.size(); ++iz) {
     std::array<Eigen::Matrix2d, kGainCount> ata;
     std::array<Eigen::Vector2d, kGainCount> atb;
@@ -213,31 +243,9 @@ void fit_relative_yaw(const WrenchTable& table, const std::vector<double>& czs, 
   for (int k = 0; k < kGainCount; ++k)
     for (int n = 0; n < 2; ++n) (*gains[k])[n] = fit_quadratic(czs, a[k][n]);
   fit_edge_yaw_series(table, czs, u0, u1, c);
-  const HarmonicModel scaled(c);  // gains, no torque about the coil's axis yet
-  for (size_t iz = 0; iz < czs.size(); ++iz) {
-    const int icz = static_cast<int>(iz);
-    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
-    for (int iyaw = 1; iyaw < table.spec().yaw_count; ++iyaw) {
-      const RelativeYaw y = RelativeYaw::of(table.yaw_at(iyaw));
-      for (int iy = 0; iy < table.nxy(); ++iy)
-        for (int ix = 0; ix < table.nxy(); ++ix) {
-          const double x = table.x_at(ix), yy = table.x_at(iy);
-          if (std::abs(x) > u0 || std::abs(yy) > u0) continue;
-          const double fz0 = gains_only.wrench(x, yy, czs[iz], RelativeYaw{})[2];
-          const double residual = table.sample(ix, iy, icz, iyaw)[5] - scaled.wrench(x, yy, czs[iz], y)[5];
-          const Eigen::Vector2d row(fz0 * y.s4, fz0 * y.s8);
-          ata += row * row.transpose();
-          atb += row * residual;
-        }
-    }
-    const Eigen::Vector2d e = ata.ldlt().solve(atb);
-    for (int n = 0; n < 2; ++n) e_z[n].push_back(e[n]);
-  }
-  for (int n = 0; n < 2; ++n) c.yaw.torque_z[n] = fit_quadratic(czs, e_z[n]);
+  fit_center_own_torque(table, czs, u0, c);
   fit_edge_own_torque(table, czs, u0, u1, c);
   fit_horizontal_own_torque(table, czs, u0, c);
 }
-
 
 }  // namespace mf::magnetics

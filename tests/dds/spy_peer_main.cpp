@@ -11,11 +11,12 @@
 #include <signal.h>
 #include <time.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "common/dds/clock.hpp"
 #include "common/dds/writer.hpp"
@@ -59,6 +60,12 @@ int publish_pose(mf::dds::Participant& p, double rate_hz, double seconds, double
     writer.write(mf::testing::pose_sample(i, mf::dds::wall_ns()));
     tick.wait();
   }
+  // A best-effort reader refuses a sample whose writer it has already unmatched (Fast DDS 2.9,
+  // StatelessReader::acceptMsgFrom), and the participant's leave notice reaches it on another port and thread than
+  // the data: leaving 1 ms after the last sample lost that sample at a recorder a busy host had held back (1 in 31
+  // fresh clones). A publisher of the stack does not stop mid-stream; this one stays half a second so the test is of
+  // the recorder.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::printf("published %u\n", n);
   return 0;
 }
