@@ -159,58 +159,61 @@ void fit_edge_own_torque(const WrenchTable& table, const std::vector<double>& cz
   c.yaw.edge_torque_z = yaw_series_over_cz(czs, coeff);
 }
 
+// Two unknowns per cz slice by least squares over the centre's turned samples, then each a quadratic in cz.
+// add(ata, atb, ix, iy, x_m, y_m, icz, iyaw, yaw) accumulates one sample's rows.
+template <class Add>
+std::array<Quadratic, 2> center_pair_over_cz(const WrenchTable& table, const std::vector<double>& czs, double u0, Add add) {
+  std::array<std::vector<double>, 2> per_slice;
+  auto centre = [u0](double ax, double ay) { return ax <= u0 && ay <= u0; };
+  for (size_t iz = 0; iz < czs.size(); ++iz) {
+    const int icz = static_cast<int>(iz);
+    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
+    for_each_turned_sample(table, u0, centre, [&](int ix, int iy, double x, double y, int iyaw, const RelativeYaw& yaw) {
+      add(ata, atb, ix, iy, x, y, icz, iyaw, yaw);
+    });
+    const Eigen::Vector2d solution = ata.ldlt().solve(atb);
+    for (int n = 0; n < 2; ++n) per_slice[n].push_back(solution[n]);
+  }
+  return {fit_quadratic(czs, per_slice[0]), fit_quadratic(czs, per_slice[1])};
+}
+
 // p and q of the own torque about the horizontal axes, in the centre: what the model so far misses of Tx and Ty,
-// both fitted at once (Ty's terms are Tx's under the swap), by least squares per slice; then quadratics in cz.
+// both fitted at once (Ty's terms are Tx's under the swap).
 void fit_horizontal_own_torque(const WrenchTable& table, const std::vector<double>& czs, double u0,
                                HarmonicCoefficients& c) {
   HarmonicCoefficients aligned_only = c;
   aligned_only.yaw = {};
   const HarmonicModel so_far(c), aligned(aligned_only);
-  std::vector<double> ps, qs;
-  for (size_t iz = 0; iz < czs.size(); ++iz) {
-    const int icz = static_cast<int>(iz);
-    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
-    auto centre = [u0](double ax, double ay) { return ax <= u0 && ay <= u0; };
-    for_each_turned_sample(table, u0, centre, [&](int ix, int iy, double x, double yy, int iyaw, const RelativeYaw& y) {
-      const Wrench f0 = aligned.wrench(x, yy, czs[iz], RelativeYaw{});
-      const Wrench missed = table.sample(ix, iy, icz, iyaw) - so_far.wrench(x, yy, czs[iz], y);
-      const Eigen::Vector2d row_x((y.c4 - 1) * f0[1], y.s4 * f0[0]), row_y(-(y.c4 - 1) * f0[0], y.s4 * f0[1]);
-      ata += row_x * row_x.transpose() + row_y * row_y.transpose();
-      atb += row_x * missed[3] + row_y * missed[4];
-    });
-    const Eigen::Vector2d pq = ata.ldlt().solve(atb);
-    ps.push_back(pq[0]);
-    qs.push_back(pq[1]);
-  }
-  c.yaw.torque_xy_cos = fit_quadratic(czs, ps);
-  c.yaw.torque_xy_sin = fit_quadratic(czs, qs);
+  const auto pq = center_pair_over_cz(table, czs, u0, [&](Eigen::Matrix2d& ata, Eigen::Vector2d& atb, int ix, int iy,
+                                                           double x, double y, int icz, int iyaw, const RelativeYaw& yaw) {
+    const double cz = czs[static_cast<size_t>(icz)];
+    const Wrench f0 = aligned.wrench(x, y, cz, RelativeYaw{});
+    const Wrench missed = table.sample(ix, iy, icz, iyaw) - so_far.wrench(x, y, cz, yaw);
+    const Eigen::Vector2d row_x((yaw.c4 - 1) * f0[1], yaw.s4 * f0[0]), row_y(-(yaw.c4 - 1) * f0[0], yaw.s4 * f0[1]);
+    ata += row_x * row_x.transpose() + row_y * row_y.transpose();
+    atb += row_x * missed[3] + row_y * missed[4];
+  });
+  c.yaw.torque_xy_cos = pq[0];
+  c.yaw.torque_xy_sin = pq[1];
 }
 
 // e_1, e_2 of the torque about the coil's axis, in the centre, where the array's harmonics are cleanest: what the
-// gains leave of Tz against the aligned model's lift times sin(4 n psi), per slice; then quadratics in cz.
+// gains leave of Tz against the aligned model's lift times sin(4 n psi).
 void fit_center_own_torque(const WrenchTable& table, const std::vector<double>& czs, double u0,
                            HarmonicCoefficients& c) {
   HarmonicCoefficients aligned_only = c;
   aligned_only.yaw = {};
   const HarmonicModel scaled(c), aligned(aligned_only);
-  std::array<std::vector<double>, 2> e_z;
-  for (size_t iz = 0; iz < czs.size(); ++iz) {
-    const int icz = static_cast<int>(iz);
-    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
-    auto centre = [u0](double ax, double ay) { return ax <= u0 && ay <= u0; };
-    for_each_turned_sample(table, u0, centre, [&](int ix, int iy, double x, double yy, int iyaw, const RelativeYaw& y) {
-      const double fz0 = aligned.wrench(x, yy, czs[iz], RelativeYaw{})[2];
-      const double residual = table.sample(ix, iy, icz, iyaw)[5] - scaled.wrench(x, yy, czs[iz], y)[5];
-      const Eigen::Vector2d row(fz0 * y.s4, fz0 * y.s8);
-      ata += row * row.transpose();
-      atb += row * residual;
-    });
-    const Eigen::Vector2d e = ata.ldlt().solve(atb);
-    for (int n = 0; n < 2; ++n) e_z[n].push_back(e[n]);
-  }
-  for (int n = 0; n < 2; ++n) c.yaw.torque_z[n] = fit_quadratic(czs, e_z[n]);
+  c.yaw.torque_z = center_pair_over_cz(table, czs, u0, [&](Eigen::Matrix2d& ata, Eigen::Vector2d& atb, int ix, int iy,
+                                                            double x, double y, int icz, int iyaw, const RelativeYaw& yaw) {
+    const double cz = czs[static_cast<size_t>(icz)];
+    const double fz0 = aligned.wrench(x, y, cz, RelativeYaw{})[2];
+    const double residual = table.sample(ix, iy, icz, iyaw)[5] - scaled.wrench(x, y, cz, yaw)[5];
+    const Eigen::Vector2d row(fz0 * yaw.s4, fz0 * yaw.s8);
+    ata += row * row.transpose();
+    atb += row * residual;
+  });
 }
 
 }  // namespace
