@@ -28,8 +28,13 @@
 //    changes shape, not only size: on an edge each force profile f_k becomes
 //    f_k(u, cz) + (cos 4 psi - 1) h4_k(u, cz) + (cos 8 psi - 1) h8_k(u, cz), the h on f_k's own Fourier basis (the
 //    same phase, so no more trigonometry). The corners have gains of their own. All blended by the region weights
-//    above; the torques built from the forces follow them. The flux's change with psi is a torque about the coil's own axis,
-//    Tz += Fz_aligned * sum_{n=1,2} e_n(cz) sin(4 n psi) (e_n in metres: about g'(psi) over the decay rate).
+//    above; the torques built from the forces follow them.
+//    The flux's change with psi is a torque about the coil's own axis: in the centre
+//    Tz += Fz_aligned * sum_{n=1,2} e_n(cz) sin(4 n psi) (e_n in metres: about g'(psi) over the decay rate); on an
+//    edge a series of its own on f3's basis times sin(4 psi) and sin(8 psi) (odd in psi, as the torque is under the
+//    array's mirrors). The coil's own torque about the horizontal axes changes too, in the centre:
+//    Tx += (cos 4 psi - 1) p(cz) Fy_aligned + sin 4 psi q(cz) Fx_aligned, Ty += -(cos 4 psi - 1) p(cz) Fx_aligned +
+//    sin 4 psi q(cz) Fy_aligned (p, q in metres; what eq. 2.9's effective arms cannot follow).
 #include <array>
 #include <filesystem>
 #include <string>
