@@ -157,8 +157,7 @@ HarmonicCoefficients fit_harmonic_model(const WrenchTable& table, double com_z, 
   std::vector<std::vector<SeriesPoint>> p1(ncz), p2(ncz), p3(ncz);
   for (int iz = 0; iz < ncz; ++iz) {
     const double cz = czs[iz];
-    const double kx = c.kx_sign * std::exp(c.kx(cz)), ky = c.ky_sign * std::exp(c.ky(cz)),
-                 kz = c.kz_sign * std::exp(c.kz(cz));
+    const auto [kx, ky, kz] = c.amplitudes(cz);
     for (const auto& s : slices[iz]) {
       const double ax = std::abs(s.cx), ay = std::abs(s.cy);
       const double sx = s.cx < 0 ? -1 : 1, sy = s.cy < 0 ? -1 : 1;

@@ -123,8 +123,7 @@ Wrench HarmonicModel::wrench(double cx, double cy, double cz, const RelativeYaw&
   double cex = 0, sex = 0, cey = 0, sey = 0;
   sincos_single(M_PI * cx / c_.pole_pitch_m, cex, sex);
   sincos_single(M_PI * cy / c_.pole_pitch_m, cey, sey);
-  const double kx = c_.kx_sign * std::exp(c_.kx(cz)), ky = c_.ky_sign * std::exp(c_.ky(cz)),
-               kz = c_.kz_sign * std::exp(c_.kz(cz));
+  const auto [kx, ky, kz] = c_.amplitudes(cz);
   // Region weights: 0 in the centre, rising smoothly to 1 over the first kBlendM of an edge region. The regions'
   // fits do not meet exactly at U0, and a coil sitting on the boundary (the prototype's do, at every position
   // symmetric to the grid) would otherwise flip the model between them at every micrometre of motion.

@@ -36,6 +36,7 @@
 //    Tx += (cos 4 psi - 1) p(cz) Fy_aligned + sin 4 psi q(cz) Fx_aligned, Ty += -(cos 4 psi - 1) p(cz) Fx_aligned +
 //    sin 4 psi q(cz) Fy_aligned (p, q in metres; what eq. 2.9's effective arms cannot follow).
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -98,6 +99,14 @@ struct HarmonicCoefficients {
   EdgeSeries f1, f2, f3;            // forces on edges
   EdgeSeries t1, t2, t3, t4;        // torques on edges and corners
   YawTerms yaw;                     // zero: the thesis's aligned model
+
+  // eq. 2.8's centre amplitudes K(cz) (N/A): exp(q(cz)) with their signs.
+  struct Amplitudes {
+    double kx, ky, kz;
+  };
+  Amplitudes amplitudes(double cz) const {
+    return {kx_sign * std::exp(kx(cz)), ky_sign * std::exp(ky(cz)), kz_sign * std::exp(kz(cz))};
+  }
 };
 
 class HarmonicModel {

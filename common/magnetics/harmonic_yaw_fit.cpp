@@ -93,7 +93,7 @@ void fit_edge_yaw_series(const WrenchTable& table, const std::vector<double>& cz
   for (size_t iz = 0; iz < czs.size(); ++iz) {
     const int icz = static_cast<int>(iz);
     const double cz = czs[iz];
-    const double kx = c.kx_sign * std::exp(c.kx(cz)), ky = c.ky_sign * std::exp(c.ky(cz)), kz = c.kz_sign * std::exp(c.kz(cz));
+    const auto [kx, ky, kz] = c.amplitudes(cz);
     std::array<Normal14, 3> ata;
     std::array<Row14, 3> atb;
     for (int k = 0; k < 3; ++k) {
@@ -137,7 +137,7 @@ void fit_edge_own_torque(const WrenchTable& table, const std::vector<double>& cz
   const double tau = c.pole_pitch_m;
   for (size_t iz = 0; iz < czs.size(); ++iz) {
     const int icz = static_cast<int>(iz);
-    const double cz = czs[iz], kz = c.kz_sign * std::exp(c.kz(cz));
+    const double cz = czs[iz], kz = c.amplitudes(cz).kz;
     Normal14 ata = Normal14::Zero();
     Row14 atb = Row14::Zero();
     auto edges = [u0](double ax, double ay) { return on_an_edge(ax, ay, u0); };

@@ -142,10 +142,10 @@ void write_report(const std::filesystem::path& file, const mm::MagneticsModelSpe
   for (const auto& e : mm::fit_errors(mm::HarmonicModel(aligned_only), table, 9))
     if (e.region == "all") r += row(e.region + " | " + band(e), e.rms_pct);
   const auto& c = model.coefficients();
+  const auto k = c.amplitudes(-0.006);
   r += fmt::format("\nCentre amplitudes at a 6 mm gap: Kx {:.3f}, Ky {:.3f}, Kz {:.3f} N/A; decay {:.1f} 1/m (Kz), "
                    "against the first harmonic's sqrt(2) pi / tau = {:.1f} 1/m.\n",
-                   c.kx_sign * std::exp(c.kx(-0.006)), c.ky_sign * std::exp(c.ky(-0.006)),
-                   c.kz_sign * std::exp(c.kz(-0.006)), c.kz.p1 + 2 * c.kz.p2 * -0.006, std::sqrt(2.0) * M_PI / c.pole_pitch_m);
+                   k.kx, k.ky, k.kz, c.kz.p1 + 2 * c.kz.p2 * -0.006, std::sqrt(2.0) * M_PI / c.pole_pitch_m);
   const mm::RelativeYaw turned = mm::RelativeYaw::of(M_PI / 4), midway = mm::RelativeYaw::of(M_PI / 8);
   auto gain = [](const mm::YawGain& a, const mm::RelativeYaw& y) {
     return 1 + a[0](-0.006) * (y.c4 - 1) + a[1](-0.006) * (y.c8 - 1);
