@@ -77,10 +77,6 @@ double edge_weight(double u, double u0) {
   return t * t * (3 - 2 * t);
 }
 
-double yaw_gain(const YawGain& a, double cz, const RelativeYaw& yaw) {
-  return 1.0 + a[0](cz) * (yaw.c4 - 1.0) + a[1](cz) * (yaw.c8 - 1.0);
-}
-
 // The edge profiles f1..f3 across one axis in an edge region (weight b > 0): aligned, and with the edge's yaw terms
 // by yaw_weight; and the edge's torque about the coil's axis, per unit of the lift's amplitude along the edge.
 struct EdgeProfiles {

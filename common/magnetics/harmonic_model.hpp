@@ -85,6 +85,11 @@ struct RelativeYaw {
   static RelativeYaw of(double yaw_rad);
 };
 
+// A yaw gain's value: 1 + a_1(cz) (cos 4 psi - 1) + a_2(cz) (cos 8 psi - 1).
+inline double yaw_gain(const YawGain& a, double cz, const RelativeYaw& yaw) {
+  return 1.0 + a[0](cz) * (yaw.c4 - 1.0) + a[1](cz) * (yaw.c8 - 1.0);
+}
+
 struct HarmonicCoefficients {
   double pole_pitch_m = 0.0508;     // tau
   double center_half_width_m = 0;   // U0: the centre region ends here

@@ -147,9 +147,7 @@ void write_report(const std::filesystem::path& file, const mm::MagneticsModelSpe
                    "against the first harmonic's sqrt(2) pi / tau = {:.1f} 1/m.\n",
                    k.kx, k.ky, k.kz, c.kz.p1 + 2 * c.kz.p2 * -0.006, std::sqrt(2.0) * M_PI / c.pole_pitch_m);
   const mm::RelativeYaw turned = mm::RelativeYaw::of(M_PI / 4), midway = mm::RelativeYaw::of(M_PI / 8);
-  auto gain = [](const mm::YawGain& a, const mm::RelativeYaw& y) {
-    return 1 + a[0](-0.006) * (y.c4 - 1) + a[1](-0.006) * (y.c8 - 1);
-  };
+  auto gain = [](const mm::YawGain& a, const mm::RelativeYaw& y) { return mm::yaw_gain(a, -0.006, y); };
   r += fmt::format("Relative yaw at a 6 mm gap: a coil turned 45 deg gives, of its aligned forces, in the centre {:.3f} "
                    "(Fx, Fy) and {:.3f} (Fz), in a corner {:.3f} and {:.3f}; on the edges the profiles change shape "
                    "(h4, h8 in the coefficients). Turned 22.5 deg, a torque about its axis of {:.2f} mm times its aligned Fz.\n",
