@@ -112,6 +112,12 @@ struct HarmonicCoefficients {
   Amplitudes amplitudes(double cz) const {
     return {kx_sign * std::exp(kx(cz)), ky_sign * std::exp(ky(cz)), kz_sign * std::exp(kz(cz))};
   }
+  // The same coefficients without the yaw terms: §2.4's model as the thesis has it.
+  HarmonicCoefficients aligned() const {
+    HarmonicCoefficients a = *this;
+    a.yaw = {};
+    return a;
+  }
 };
 
 class HarmonicModel {

@@ -182,9 +182,7 @@ std::array<Quadratic, 2> center_pair_over_cz(const WrenchTable& table, const std
 // both fitted at once (Ty's terms are Tx's under the swap).
 void fit_horizontal_own_torque(const WrenchTable& table, const std::vector<double>& czs, double u0,
                                HarmonicCoefficients& c) {
-  HarmonicCoefficients aligned_only = c;
-  aligned_only.yaw = {};
-  const HarmonicModel so_far(c), aligned(aligned_only);
+  const HarmonicModel so_far(c), aligned(c.aligned());
   const auto pq = center_pair_over_cz(table, czs, u0, [&](Eigen::Matrix2d& ata, Eigen::Vector2d& atb, int ix, int iy,
                                                            double x, double y, int icz, int iyaw, const RelativeYaw& yaw) {
     const double cz = czs[static_cast<size_t>(icz)];
@@ -202,9 +200,7 @@ void fit_horizontal_own_torque(const WrenchTable& table, const std::vector<doubl
 // gains leave of Tz against the aligned model's lift times sin(4 n psi).
 void fit_center_own_torque(const WrenchTable& table, const std::vector<double>& czs, double u0,
                            HarmonicCoefficients& c) {
-  HarmonicCoefficients aligned_only = c;
-  aligned_only.yaw = {};
-  const HarmonicModel scaled(c), aligned(aligned_only);
+  const HarmonicModel scaled(c), aligned(c.aligned());
   c.yaw.torque_z = center_pair_over_cz(table, czs, u0, [&](Eigen::Matrix2d& ata, Eigen::Vector2d& atb, int ix, int iy,
                                                             double x, double y, int icz, int iyaw, const RelativeYaw& yaw) {
     const double cz = czs[static_cast<size_t>(icz)];

@@ -135,11 +135,9 @@ void write_report(const std::filesystem::path& file, const mm::MagneticsModelSpe
                                           : fmt::format("{:.1f}-{:.0f}", e.yaw_from_deg, e.yaw_to_deg);
   };
   for (const auto& e : mm::fit_errors(model, table, 9)) r += row(e.region + " | " + band(e), e.rms_pct);
-  mm::HarmonicCoefficients aligned_only = model.coefficients();
-  aligned_only.yaw = {};
   r += "\nThe same without the yaw terms (§2.4's model as the thesis has it), all regions:\n\n";
   r += "| region | yaw deg | Fx | Fy | Fz | Tx | Ty | Tz |\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& e : mm::fit_errors(mm::HarmonicModel(aligned_only), table, 9))
+  for (const auto& e : mm::fit_errors(mm::HarmonicModel(model.coefficients().aligned()), table, 9))
     if (e.region == "all") r += row(e.region + " | " + band(e), e.rms_pct);
   const auto& c = model.coefficients();
   const auto k = c.amplitudes(-0.006);

@@ -86,9 +86,7 @@ TEST(HarmonicModel, RelativeYawKeepsTheArraysMirrorsAndTheCoilsQuarterTurn) {
 // Aligned, the yaw terms vanish: the model is §2.4's, with the same coefficients.
 TEST(HarmonicModel, AlignedItIsTheThesisModel) {
   const HarmonicModel m = committed();
-  HarmonicCoefficients aligned_only = m.coefficients();
-  aligned_only.yaw = {};
-  const HarmonicModel aligned(aligned_only);
+  const HarmonicModel aligned(m.coefficients().aligned());
   for (const auto& [x, y] : {std::pair{0.03, 0.05}, {0.15, 0.02}, {0.2, 0.17}, {0.117, 0.119}}) {
     EXPECT_EQ(m.wrench(x, y, -0.006, 0.0), aligned.wrench(x, y, -0.006, 0.0)) << x << "," << y;
     EXPECT_GT((m.wrench(x, y, -0.006, 0.5) - aligned.wrench(x, y, -0.006, 0.5)).norm(), 1e-3) << x << "," << y;

@@ -112,9 +112,7 @@ TEST_F(WrenchTableTest, HarmonicModelMeetsItsAccuracyTargets) {
 // integrator had to make up in every spin.
 TEST_F(WrenchTableTest, ModelCurrentsLiftTheTrueMoverAtEveryYaw) {
   const HarmonicModel model = HarmonicModel::load(default_harmonic_model_path());
-  HarmonicCoefficients aligned_only = model.coefficients();
-  aligned_only.yaw = {};
-  const HarmonicModel aligned(aligned_only);
+  const HarmonicModel aligned(model.coefficients().aligned());
   auto true_lift = [&](const HarmonicModel& m, double yaw) {
     MoverPoseInGlobal pose;
     pose.position_m = {0, -0.0381, 0.006};
