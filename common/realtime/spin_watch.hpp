@@ -27,8 +27,13 @@ bool read_thread_usage(pid_t tid, ThreadUsage& out);
 
 class SpinWatch {
  public:
-  // A thread on its CPU at least kMinShare of kWindowNs with fewer than kMaxSwitches waits in it spins.
-  static constexpr int64_t kWindowNs = 2'000'000'000;
+  // A thread on its CPU at least kMinShare of kWindowNs with fewer than kMaxSwitches waits in it spins. The window
+  // is short because the spinner runs SCHED_FIFO until it is found: a spin that starts just after a window opened
+  // is found when the next one closes, and two windows plus the command thread's tenth of a second must stay below
+  // the kernel's real-time runtime (sched_rt_runtime_us, 950 ms a second), or the kernel throttles every real-time
+  // thread on that CPU first (2 s windows: 2.7 s of spin, throttled twice, stop 40). A real transport thread, even
+  // a busy one, waits for its socket or port many times in a quarter of a second.
+  static constexpr int64_t kWindowNs = 250'000'000;
   static constexpr double kMinShare = 0.8;
   static constexpr uint64_t kMaxSwitches = 5;
 

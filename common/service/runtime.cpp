@@ -193,7 +193,7 @@ void keep_cores_awake(Runtime::Impl& impl) {
   }
 }
 
-// Every SpinWatch window (2 s), from the start: a DDS transport thread that spins (common/realtime/spin_watch.hpp) is put to
+// Every SpinWatch window (a quarter of a second), from the start: a DDS transport thread that spins (common/realtime/spin_watch.hpp) is put to
 // SCHED_IDLE, where it runs only when its CPU has nothing else to run, and said as an error. The other transport
 // threads of every service on the host get their CPU back (measured: `ctl ping` unanswered beside the spin before,
 // answered after; transport_spin_test); what comes on that thread's port is lost.
@@ -213,12 +213,12 @@ void stop_spinning_transport(Runtime& rt, Runtime::Impl& impl) {
     e.severity = mf::dds::EventSeverity::kError;
     e.kind = mf::dds::EventKind::kFault;
     e.text = fmt::format(
-        "DDS transport thread {} spun on its CPU ({:.0f} % of {} s, {} waits): most likely Fast DDS 2.9's "
+        "DDS transport thread {} spun on its CPU ({:.0f} % of {} ms, {} waits): most likely Fast DDS 2.9's "
         "shared-memory listener stuck on a message whose sender left before it was read (fixed in Fast DDS 2.12.1, "
         "eProsima/Fast-DDS#3992). {} What comes to this process on that shared-memory port is lost from now on "
         "(discovery, commands and replies come over UDP too; a 1 kHz stream does not): restart it when the floor is "
         "safe.",
-        spin.tid, 100 * spin.share, mf::realtime::SpinWatch::kWindowNs / 1'000'000'000, spin.switches,
+        spin.tid, 100 * spin.share, mf::realtime::SpinWatch::kWindowNs / 1'000'000, spin.switches,
         moved ? "It now runs SCHED_IDLE, only when its CPU is otherwise idle, so that the other services' transport "
                 "threads run again; Fast DDS's warnings (one per spin) are off in this process."
               : "It could not be taken off its scheduling.");

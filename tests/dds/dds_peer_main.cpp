@@ -4,7 +4,7 @@
 //   mf-dds-peer watch-targets DOMAIN                  a reader with deadline, reporting on mf/events
 //   mf-dds-peer publish-poses DOMAIN                  MoverPose for movers 0 and 1 as fast as it can write
 //   mf-dds-peer announce-shm DOMAIN PORT              a participant on shared memory alone that announces itself
-//                                                     to shared-memory port PORT for 1 s, then leaves
+//                                                     to shared-memory port PORT for 0.25 s, then leaves
 #include <signal.h>
 
 #include <atomic>
@@ -147,7 +147,11 @@ int run_announce_shm(uint32_t domain, uint32_t port) {
     std::fprintf(stderr, "could not create the participant\n");
     return 1;
   }
-  std::this_thread::sleep_for(std::chrono::seconds(1));
+  // Its first announcements go out at once (a tenth of a second apart). It leaves before its own shared-memory
+  // watchdog's second look at the port, a second after its first: the owner is stopped, so the owner's listener has
+  // not moved its counter since, and the watchdog would condemn the port (Fast DDS 2.9, SharedMemGlobal's
+  // update_status_all_listeners) and the scene the test sets would not be set.
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
   factory->delete_participant(participant);
   std::printf("announced to port %u and left\n", port);
   return 0;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/launch/shm_ports.hpp"
@@ -24,8 +25,13 @@ using namespace std::chrono_literals;
 // peer, opening that port, waits up to healthy_check_timeout_ms (1 s) for every waiting listener's counter to move
 // since the port was last verified, and a listener stopped after the verification but before its next timed wake
 // (every third of that timeout) never moves it; the port is then marked not ok and, once the service runs again,
-// removed, and no message waits in it (seen about once in fifteen runs). That outcome is told apart by what the
-// service logs, and the scene is set again with a new service.
+// removed, and no message waits in it. The ping makes a verification: the service, finding the client, opens its
+// port, and that wakes the service's watchdog, which verifies its own ports when a second has passed since the last
+// look. Stopped at once after the ping, the service was stopped in that third of a second 8 times in 10 (read from
+// the port's listener status in shared memory); half a second later, after the listener's next timed wake and
+// before the watchdog's next look, 0 in 10. The outcome is still told apart by what the service logs, and the
+// scene set again with a new service.
+constexpr auto kAfterTheListenersNextWake = 500ms;
 // What the service logs, by outcome: the scene was set (its listener spun), or Fast DDS condemned the port first.
 constexpr int kSpun = 0, kPortCondemned = 1;
 const std::vector<std::string> kOutcomeLines{"spun on its CPU", "port marked as not ok"};
@@ -37,6 +43,7 @@ TEST(TransportSpin, AServiceWhoseListenerSpinsSaysSoPutsItAsideAndStillAnswers) 
     Process supervisor({bin_path("magfloor-supervisor"), "--installation", "prototype64-camera", "--domain", domain});
     ASSERT_TRUE(supervisor.wait_for_output("threads:", 20s)) << supervisor.output();
     ASSERT_EQ(run_ctl({"ping"}, 5, 30s).exit_code, 0) << supervisor.output();
+    std::this_thread::sleep_for(kAfterTheListenersNextWake);
 
     ASSERT_EQ(kill(supervisor.pid(), SIGSTOP), 0);
     {

@@ -5,7 +5,9 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <thread>
 
@@ -53,6 +55,35 @@ TEST(SpinWatch, AThreadFirstSeenInThisWindowIsMeasuredFromTheNext) {
   w.update(0, {usage(7, 0, 0)});
   EXPECT_TRUE(w.update(kWindow, {usage(7, 0, 10), usage(9, 50 * kWindow, 0)}).empty());
   EXPECT_EQ(w.update(2 * kWindow, {usage(7, 0, 10), usage(9, 51 * kWindow, 0)}).size(), 1u);
+}
+
+// The spinner runs SCHED_FIFO until it is found, so it must be found before the kernel's real-time runtime for the
+// second is spent (sched_rt_runtime_us: then every real-time thread on that CPU stops until the second ends). The
+// service looks every tenth of a second at most (its command thread); the spin starts at any point of a window,
+// after a thread that was busy a twentieth of the time and waited a thousand times a second.
+TEST(SpinWatch, ASpinIsFoundBeforeTheKernelWouldThrottleItsCpu) {
+  int64_t runtime_us = 950'000;  // the kernel's default; -1 (no throttling) leaves it
+  if (FILE* f = std::fopen("/proc/sys/kernel/sched_rt_runtime_us", "r")) {
+    long v = 0;
+    if (std::fscanf(f, "%ld", &v) == 1 && v > 0) runtime_us = v;
+    std::fclose(f);
+  }
+  constexpr int64_t kLookNs = 100'000'000;
+  int64_t slowest_ns = 0;
+  for (int64_t start_ns = 0; start_ns < 2 * kWindow; start_ns += kWindow / 25) {
+    SpinWatch w;
+    auto at = [&](int64_t t) {
+      const int64_t before = std::min(t, start_ns);
+      return usage(7, before / 20 + std::max<int64_t>(0, t - start_ns), static_cast<uint64_t>(before / 1'000'000));
+    };
+    int64_t found_ns = -1;
+    for (int64_t t = 0; t < start_ns + 10 * kWindow && found_ns < 0; t += kLookNs)
+      if (!w.update(t, {at(t)}).empty()) found_ns = t;
+    ASSERT_GE(found_ns, start_ns) << "a spin starting " << start_ns / 1'000'000 << " ms in was not found";
+    slowest_ns = std::max(slowest_ns, found_ns - start_ns);
+  }
+  EXPECT_LT(slowest_ns, runtime_us * 1000) << "found " << slowest_ns / 1'000'000 << " ms after it started, the kernel "
+                                           << "throttles at " << runtime_us / 1000 << " ms";
 }
 
 // The kernel's own counts, as the watch reads them: a thread that spins gains CPU time without waiting; one that
