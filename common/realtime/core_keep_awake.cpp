@@ -128,4 +128,9 @@ CoreKeepAwake::~CoreKeepAwake() {
   }
 }
 
+std::vector<int> cores_to_keep_awake(const std::vector<int>& realtime_cpus, int host_cpus) {
+  if (static_cast<int>(realtime_cpus.size()) >= host_cpus) return {};
+  return realtime_cpus;
+}
+
 }  // namespace mf::realtime

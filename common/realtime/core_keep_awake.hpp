@@ -50,6 +50,14 @@ class SpinShare {
   uint64_t steps_aside_ = 0;
 };
 
+// The real-time cores to keep awake: all of them, unless they are every CPU the host has, then none. A spinner keeps
+// its vCPU busy to the host all the time; with every vCPU so, this host held one of them from the whole stack
+// 4-10 ms at a time, far more often (the MagFloor, two real-time cores of two, 20 minutes each on one boot: with two
+// spinners 823 holds of 0.5 ms or more, at most 9.8 ms, 115 seconds with a pose gap over 3 ms, /proc/stat steal 10x;
+// without, 28 holds, at most 3.0 ms, 4 such seconds, and 23 % of a core less real-time CPU). With one core of two
+// kept awake (the prototype) the host leaves it alone: its traced soak had no hole over 2 ms on either CPU.
+std::vector<int> cores_to_keep_awake(const std::vector<int>& realtime_cpus, int host_cpus);
+
 class CoreKeepAwake {
  public:
   CoreKeepAwake() = default;

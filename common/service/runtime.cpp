@@ -138,6 +138,7 @@ struct Runtime::Impl {
   mf::realtime::CoreKeepAwake keep_awake;
   int64_t next_keep_awake_ns = 0;
   uint64_t keep_awake_steps_logged = 0;
+  bool keep_awake_none_logged = false;
   int64_t next_steps_log_ns = 0;
   int64_t next_monitor_placement_ns = 0;
   mf::realtime::SpinWatch spin_watch;
@@ -181,7 +182,13 @@ void keep_cores_awake(Runtime::Impl& impl) {
   impl.next_keep_awake_ns = now + 1'000'000'000;
   auto& policy = mf::realtime::ThreadPolicy::instance();
   if (!mf::realtime::CoreKeepAwake::enabled_by_environment() || !policy.realtime_permitted()) return;
-  for (int cpu : impl.keep_awake.poll(policy.realtime_cpus()))
+  const auto cores = mf::realtime::cores_to_keep_awake(policy.realtime_cpus(), static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+  if (cores.empty() && !impl.keep_awake_none_logged) {
+    spdlog::info("no keep-awake spinner: the real-time cores are every CPU of this host "
+                 "(common/realtime/core_keep_awake.hpp)");
+    impl.keep_awake_none_logged = true;
+  }
+  for (int cpu : impl.keep_awake.poll(cores))
     spdlog::info("keeping CPU {} from halting: a SCHED_IDLE spinner takes its idle time (MAGFLOOR_KEEP_AWAKE=off stops it)", cpu);
   // At most once a minute: a busy normal process beside the loops makes it step aside every other second.
   if (const uint64_t n = impl.keep_awake.steps_aside(); n > impl.keep_awake_steps_logged && now >= impl.next_steps_log_ns) {

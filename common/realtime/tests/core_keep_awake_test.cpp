@@ -136,3 +136,17 @@ TEST(SpinShare, StepsAsideAtOnceAfterALongStarvation) {
 
 }  // namespace
 }  // namespace mf::realtime
+
+namespace mf::realtime {
+namespace {
+
+TEST(CoresToKeepAwake, AllTheRealtimeCoresUnlessTheyAreEveryCpuOfTheHost) {
+  EXPECT_EQ(cores_to_keep_awake({1}, 2), (std::vector<int>{1}));        // the prototype on this 2-core host
+  EXPECT_EQ(cores_to_keep_awake({2, 3}, 4), (std::vector<int>{2, 3}));
+  EXPECT_TRUE(cores_to_keep_awake({0, 1}, 2).empty());                   // the MagFloor on this 2-core host
+  EXPECT_TRUE(cores_to_keep_awake({0}, 1).empty());
+  EXPECT_TRUE(cores_to_keep_awake({}, 2).empty());
+}
+
+}  // namespace
+}  // namespace mf::realtime
