@@ -9,8 +9,11 @@
 #include <benchmark/benchmark.h>
 #include <signal.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -23,6 +26,7 @@
 #include "common/launch/process_stats.hpp"
 #include "controllerPubSubTypes.h"
 #include "tests/support/process.hpp"
+#include "tests/support/security.hpp"
 
 namespace {
 
@@ -103,16 +107,26 @@ bool wait_levitating(mf::dds::Reader<mf::msg::ControllerStatePubSubType>& states
   return false;
 }
 
-void levitating_stack(benchmark::State& state, const std::string& installation, uint32_t domain) {
+// `streams` not empty: with DDS Security on (issue 20), the 1 kHz streams' payloads protected so ("encrypt" or
+// "sign"), identities made for the run; the benchmark's own reader is an observer.
+void levitating_stack(benchmark::State& state, const std::string& installation, uint32_t domain,
+                      const std::string& streams = "") {
+  const bool secure = !streams.empty();
+  const std::string security_dir = secure ? "/tmp/mf_cpu_bench_security_" + std::to_string(getpid()) : "";
+  if (secure) mf::testing::make_security_dir(security_dir, installation, streams);
   for (auto _ : state) {
     mf::testing::clean_dds_shared_memory();
+    std::vector<std::string> launch_args;
+    if (secure) launch_args = {"--security-dir", security_dir};
     mf::launch::LocalStack stack({mf::testing::bin_path("magfloor-launch"),
                                   std::string(MAGFLOOR_SOURCE_ROOT) + "/deploy/config/" + installation + ".textproto",
                                   domain, static_cast<uint16_t>(53000 + domain), "/tmp/mf_cpu_bench_" + installation + ".log",
-                                  {}});
+                                  launch_args});
     mf::dds::ParticipantOptions o;
     o.domain_id = domain;
     o.name = "bench/cpu";
+    o.security_dir = security_dir;
+    o.identity = "magfloor-soak";
     mf::dds::Participant participant(o);
     mf::dds::Reader<mf::msg::ControllerStatePubSubType> states(participant, mf::dds::kControllerStateTopic);
     auto pids = stack.services();
@@ -141,13 +155,18 @@ void levitating_stack(benchmark::State& state, const std::string& installation, 
         state.counters[relay + "/bare"] = use.at(relay).pct / bare->second;
     }
   }
+  if (secure) std::filesystem::remove_all(security_dir);
 }
 
 void BM_LevitatingPrototype(benchmark::State& s) { levitating_stack(s, "prototype64-camera", 214); }
 void BM_LevitatingMagFloor(benchmark::State& s) { levitating_stack(s, "magfloor-camera", 215); }
+void BM_LevitatingPrototypeSecure(benchmark::State& s) { levitating_stack(s, "prototype64-camera", 216, "encrypt"); }
+void BM_LevitatingPrototypeSecureSigned(benchmark::State& s) { levitating_stack(s, "prototype64-camera", 217, "sign"); }
 
 }  // namespace
 
 BENCHMARK(BM_BareFastDdsRelay)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_LevitatingPrototype)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_LevitatingMagFloor)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_LevitatingPrototypeSecure)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_LevitatingPrototypeSecureSigned)->Iterations(1)->Unit(benchmark::kSecond);

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <fstream>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -25,6 +26,7 @@
 #include "common/realtime/periodic_timer.hpp"
 #include "common/realtime/thread_policy.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/security.hpp"
 #include "tests/support/testbed.hpp"
 
 namespace {
@@ -66,7 +68,8 @@ void BM_BareLoopWakeUp(benchmark::State& state) {
 }
 
 // Runs source -> relay -> sink, on one host or each in a namespace of its own; the sink's percentiles.
-void pipeline(benchmark::State& state, const std::string& relay_mode, bool across_hosts) {
+// `secure`: with DDS Security on (issue 20), each probe with the identity of the service it stands in for.
+void pipeline(benchmark::State& state, const std::string& relay_mode, bool across_hosts, bool secure = false) {
   using mf::testing::Process;
   std::unique_ptr<mf::testing::TestBed> bed;
   std::vector<std::string> env;
@@ -79,17 +82,23 @@ void pipeline(benchmark::State& state, const std::string& relay_mode, bool acros
     }
     env = {"MAGFLOOR_DDS_PROFILE=magfloor_lan"};
   }
+  const std::string security_dir = secure ? "/tmp/mf_latency_security_" + std::to_string(getpid()) : "";
+  if (secure) mf::testing::make_security_dir(security_dir);
   auto on = [&](const std::string& host, std::vector<std::string> argv) { return bed ? bed->on(host, argv, env) : argv; };
+  auto as = [&](const std::string& identity, std::vector<std::string> argv) {
+    return secure ? mf::testing::with_identity(security_dir, identity, argv) : argv;
+  };
   const std::string probe = mf::testing::test_bin_path("mf-latency-probe");
-  const std::string domain = std::to_string(200 + (across_hosts ? 1 : 0) + (relay_mode == "ping" ? 2 : 0));
+  const std::string domain =
+      std::to_string(200 + (across_hosts ? 1 : 0) + (relay_mode == "ping" ? 2 : 0) + (secure ? 4 : 0));
   const std::string secs = std::to_string(seconds());
   for (auto _ : state) {
     mf::testing::clean_dds_shared_memory();
-    Process sink(on("rack3", {probe, "sink", domain, secs, "3"}));
-    Process relay(on("control", {probe, "relay", domain, relay_mode}));
+    Process sink(on("rack3", as("amplifier/0", {probe, "sink", domain, secs, "3"})));
+    Process relay(on("control", as("controller/0", {probe, "relay", domain, relay_mode})));
     sink.wait_for_output("ready", 20s);
     relay.wait_for_output("ready", 20s);
-    Process source(on("fusion", {probe, "source", domain, secs}));
+    Process source(on("fusion", as("pose-fusion", {probe, "source", domain, secs})));
     sink.wait(std::chrono::milliseconds(static_cast<int64_t>(seconds() * 1000) + 30000));
     const std::string out = sink.output();
     const auto at = out.find("latency_us ");
@@ -98,10 +107,12 @@ void pipeline(benchmark::State& state, const std::string& relay_mode, bool acros
     if (n == 0) state.SkipWithError(("no sample reached the sink: " + out).c_str());
     report(state, p50, p99, p999, n);
   }
+  if (secure) std::filesystem::remove_all(security_dir);
 }
 
 void BM_PingOneHost(benchmark::State& s) { pipeline(s, "ping", false); }
 void BM_PoseToTargetOneHost(benchmark::State& s) { pipeline(s, "controller", false); }
+void BM_PoseToTargetOneHostSecure(benchmark::State& s) { pipeline(s, "controller", false, true); }
 void BM_PingAcrossHosts(benchmark::State& s) { pipeline(s, "ping", true); }
 void BM_PoseToTargetAcrossHosts(benchmark::State& s) { pipeline(s, "controller", true); }
 
@@ -151,6 +162,7 @@ void BM_DdsperfRoundTripOneHost(benchmark::State& state) {
 BENCHMARK(BM_BareLoopWakeUp)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PingOneHost)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PoseToTargetOneHost)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_PoseToTargetOneHostSecure)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_DdsperfRoundTripOneHost)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PingAcrossHosts)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_PoseToTargetAcrossHosts)->Iterations(1)->Unit(benchmark::kSecond);

@@ -38,6 +38,7 @@ std::unique_ptr<mf::dds::Participant> participant(uint32_t domain, const char* n
   o.domain_id = domain;
   o.name = name;
   if (const char* p = std::getenv("MAGFLOOR_DDS_PROFILE"); p && *p) o.profile = p;
+  mf::dds::use_tool_identity(o, name);  // the bench gives each probe the identity of the service it stands in for
   return std::make_unique<mf::dds::Participant>(o);
 }
 

@@ -19,6 +19,7 @@ enum class EventKind {
   kModeChange,
   kCommandRefused,
   kConfigError,
+  kSecurity,
 };
 
 struct EventRecord {

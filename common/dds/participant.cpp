@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <ctime>
+#include <filesystem>
 #include <cstdlib>
 #include <mutex>
 #include <optional>
@@ -37,6 +39,14 @@ namespace fdds = eprosima::fastdds::dds;
 std::string default_qos_file() {
   if (const char* env = std::getenv("MAGFLOOR_QOS_FILE"); env && *env) return env;
   return std::string(MAGFLOOR_SOURCE_ROOT) + "/deploy/qos/magfloor_qos.xml";
+}
+
+void use_tool_identity(ParticipantOptions& options, const std::string& role) {
+  const char* dir = std::getenv("MAGFLOOR_SECURITY_DIR");
+  if (!dir || !*dir) return;
+  const char* identity = std::getenv("MAGFLOOR_IDENTITY");
+  options.security_dir = dir;
+  options.identity = identity && *identity ? identity : role;
 }
 
 void load_qos_profiles(const std::string& file) {
@@ -177,6 +187,29 @@ bool profile_announces_type_information(const fdds::DomainParticipantQos& qos) {
                  "': give on or off");
 }
 
+// The properties of Fast DDS's builtin security plugins (DDS Security 1.1 §9.3.1, §9.4.1, §9.5.1), with this
+// identity's files.
+void add_security_properties(fdds::DomainParticipantQos& qos, const mf::security::SecurityFiles& f) {
+  auto& properties = qos.properties().properties();
+  const auto set = [&](const std::string& name, const std::string& value) {
+    properties.erase(std::remove_if(properties.begin(), properties.end(),
+                                    [&](const eprosima::fastrtps::rtps::Property& p) { return p.name() == name; }),
+                     properties.end());
+    properties.emplace_back(name, value);
+  };
+  const auto uri = [](const std::string& path) { return "file://" + path; };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.identity_ca));
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(f.certificate));
+  set("dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key));
+  if (!f.crl.empty()) set("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(f.crl));
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(f.permissions_ca));
+  set("dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance));
+  set("dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions));
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 bool has_shared_memory_transport(const fdds::DomainParticipantQos& qos) {
   if (qos.transport().use_builtin_transports) return true;
   return std::any_of(qos.transport().user_transports.begin(), qos.transport().user_transports.end(), [](const auto& t) {
@@ -198,6 +231,21 @@ Participant::Participant(const ParticipantOptions& options) : name_(options.name
   if (!options.name.empty()) qos.name(options.name);
   if (!options.discovery_server.empty()) make_discovery_client(qos, options.discovery_server);
   if (options.tool) place_on_udp_only(qos);
+  if (options.security_dir.empty() &&
+      eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(qos.properties(), "dds.sec.auth.plugin"))
+    throw DdsError("participant profile '" + options.profile + "' turns DDS Security on, and no security directory " +
+                   "was given (the installation's network.security, or --security-dir)");
+  if (!options.security_dir.empty()) {
+    const std::string identity = options.identity.empty() ? options.name : options.identity;
+    const auto files = mf::security::files_in(std::filesystem::absolute(options.security_dir).string(), identity);
+    try {
+      grant_ = mf::security::verify_identity(files, identity, static_cast<int64_t>(std::time(nullptr)));
+    } catch (const mf::security::SecurityError& e) {
+      throw DdsError(std::string("security: identity ") + identity + " refused: " + e.what());
+    }
+    permissions_file_ = files.permissions;
+    add_security_properties(qos, files);
+  }
   announce_type_information_ = profile_announces_type_information(qos);
   shared_memory_ = has_shared_memory_transport(qos);
   static std::atomic<int> participants_in_process{0};
@@ -232,6 +280,11 @@ Participant::~Participant() {
   participant_->unregister_content_filter_factory(kSectionFilterClass);
   participant_->unregister_content_filter_factory(kSectionReportFilterClass);
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string Participant::permission_refusal(std::string_view topic, bool publish) const {
+  if (!grant_) return "";
+  return mf::security::refusal(*grant_, std::string(topic), publish, permissions_file_);
 }
 
 fdds::Topic* Participant::make_topic(const std::string& name, fdds::TypeSupport& type) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/dds/peer_log.hpp"
+#include "common/security/identity_check.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -49,6 +50,12 @@ struct ParticipantOptions {
   // holding the participant's send mutex. Such a participant asks for a 4 MB receive buffer (participant.cpp), so
   // that its samples wait in the socket while it is held off its core.
   bool tool = false;
+  // DDS Security (issue 20): the floor's security directory (tools/security/magfloor-certs makes it) and this
+  // participant's identity in it (a service's instance name, a tool's role or role/instance). Empty: security off,
+  // the profile as it is. Set: the identity is checked first (common/security/identity_check.hpp: a bad one is
+  // refused with the file and the reason), then Fast DDS's PKI-DH, Permissions and AES-GCM-GMAC plugins run with it.
+  std::string security_dir;
+  std::string identity;
 };
 
 // A participant profile's property (deploy/qos/magfloor_qos.xml, <propertiesPolicy>) that leaves the types'
@@ -56,6 +63,10 @@ struct ParticipantOptions {
 // form other vendors' DDS (Cyclone DDS 0.10) refuses, and they then drop the whole endpoint; without it they match
 // by type name, and our spy falls back to its compiled-in types (deploy/README.md says what each choice costs).
 inline constexpr const char* kTypeInformationProperty = "magfloor.type_information";
+
+// A tool's DDS Security: on when $MAGFLOOR_SECURITY_DIR names the floor's security directory, with the identity
+// $MAGFLOOR_IDENTITY, else `role` (magfloorctl, spy, recorder, magfloor-soak).
+void use_tool_identity(ParticipantOptions& options, const std::string& role);
 
 // $MAGFLOOR_QOS_FILE, else deploy/qos/magfloor_qos.xml of the source tree the binary was built from.
 std::string default_qos_file();
@@ -109,6 +120,14 @@ class Participant {
   // transport threads.
   std::vector<pid_t> transport_threads() const;
   bool has_shared_memory() const { return shared_memory_; }
+  bool secure() const { return grant_.has_value(); }
+  // Where its peer log reports refused peers besides the log (a service's events); null to stop. Not owned.
+  void set_event_sink(EventSink* events) {
+    if (peer_log_) peer_log_->set_events(events);
+  }
+  // Why the permissions let this participant not publish (or subscribe to) `topic`; "" when they do or security is
+  // off. For the error of a writer or reader Fast DDS's access control refused.
+  std::string permission_refusal(std::string_view topic, bool publish) const;
   // Whether its endpoints announce their types' TypeInformation in discovery (the profile's choice,
   // kTypeInformationProperty).
   bool announces_type_information() const { return announce_type_information_; }
@@ -139,6 +158,8 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
   bool shared_memory_ = false;
   bool announce_type_information_ = true;
+  std::optional<mf::security::VerifiedGrant> grant_;  // security on: what the signed permissions grant it
+  std::string permissions_file_;
   uint32_t port_block_ = 0;  // this participant's shared-memory ports (participant.cpp)
   std::unique_ptr<PeerLog> peer_log_;  // a service's, when no listener was given; outlives the participant
   mutable std::mutex stream_mutex_;

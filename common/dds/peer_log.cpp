@@ -27,4 +27,16 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   }
 }
 
+void PeerLog::onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                          rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+  std::ostringstream guid;
+  guid << info.guid.guidPrefix;
+  const std::string text = "DDS Security refused participant " + guid.str() +
+                           ": its identity or its permissions did not verify against this floor's CAs";
+  spdlog::error("{}: {}", self_, text);
+  if (EventSink* events = events_.load())
+    events->post({EventSeverity::kError, EventKind::kSecurity, "", text, 1, -1, -1, 0});
+}
+
 }  // namespace mf::dds

@@ -57,7 +57,10 @@ class Reader : public DeadlineWatched {
          << fdds::StatusMask::sample_rejected() << fdds::StatusMask::subscription_matched()
          << fdds::StatusMask::requested_incompatible_qos();
     reader_ = participant.create_reader(description, qos, listener_.get(), mask, spec.stream);
-    if (!reader_) throw DdsError("could not create a reader on " + std::string(spec.name));
+    if (!reader_) {
+      const std::string why = participant.permission_refusal(spec.name, false);
+      throw DdsError("could not create a reader on " + std::string(spec.name) + (why.empty() ? "" : ": " + why));
+    }
     mask_ = mask;
     reader_->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
     waitset_.attach_condition(reader_->get_statuscondition());

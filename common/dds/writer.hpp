@@ -35,7 +35,10 @@ class Writer {
       throw DdsError("writer profile '" + std::string(spec.writer_profile) + "' is not in the QoS file");
     if (override_qos) override_qos(qos);
     writer_ = publisher_->create_datawriter(topic, qos, listener_.get(), fdds::StatusMask::all());
-    if (!writer_) throw DdsError("could not create a writer on " + std::string(spec.name));
+    if (!writer_) {
+      const std::string why = participant.permission_refusal(spec.name, true);
+      throw DdsError("could not create a writer on " + std::string(spec.name) + (why.empty() ? "" : ": " + why));
+    }
   }
   ~Writer() {
     publisher_->delete_datawriter(writer_);

@@ -1,5 +1,6 @@
 #include "common/introspection/spy.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -9,6 +10,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastrtps/types/DynamicType.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "common/config/loader.hpp"
@@ -314,10 +316,13 @@ std::vector<HealthRow> Spy::health_rows() const {
   const diagnostics::InstallationTopics* here = installation_topics();
   for (const auto& t : observer_.table().topic()) {
     if (!topic_filter_.matches(t.name())) continue;
-    if (here && here->absent_writers.count(t.writer())) continue;  // a sensor this installation does not have
+    // A sensor this installation does not have: none of the topic's writers runs here.
+    if (here && std::all_of(t.writers().begin(), t.writers().end(),
+                            [&](const std::string& w) { return here->absent_writers.count(w) > 0; }))
+      continue;
     HealthRow row;
     row.expected.topic = t.name();
-    row.expected.writer = t.writer();
+    row.expected.writer = fmt::format("{}", fmt::join(t.writers(), ", "));
     row.expected.rate_hz = diagnostics::expected_rate_hz(t.rate());
     if (here)
       if (const auto rate = here->rate_hz.find(t.name()); rate != here->rate_hz.end()) row.expected.rate_hz = rate->second;

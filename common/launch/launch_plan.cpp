@@ -8,6 +8,7 @@ ProcessSpec spec(const std::string& instance, const std::string& executable, con
   ProcessSpec p{instance, executable,
                 {"--config", o.config_file, "--domain", std::to_string(o.domain_id), "--log-level", o.log_level,
                  "--instance", instance}};
+  if (!o.security_dir.empty()) p.args.insert(p.args.end(), {"--security-dir", o.security_dir});
   p.args.insert(p.args.end(), extra.begin(), extra.end());
   return p;
 }

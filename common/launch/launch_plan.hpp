@@ -20,6 +20,7 @@ struct LaunchOptions {
   std::string config_file;            // passed to every service as --config
   uint32_t domain_id = 0;
   std::string log_level = "info";
+  std::string security_dir;           // passed to every service as --security-dir when not empty (DDS Security)
 };
 
 std::vector<ProcessSpec> launch_plan(const mf::config::Installation& installation, const LaunchOptions& options);

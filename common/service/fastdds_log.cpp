@@ -1,5 +1,6 @@
 #include "common/service/fastdds_log.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -28,6 +29,11 @@ constexpr const char* kBenign[] = {"segment_size may be insufficient", "Automati
 // transports send without blocking: deploy/qos/magfloor_qos.xml): counted, and said at most once a second.
 constexpr const char* kSendDropped = "UDP send would have blocked";
 constexpr const char* kReceiveFailed = "Error receiving data";
+// DDS Security: a message to a peer whose keys have not arrived yet is not sent. Said once per message in the
+// second of each handshake (about 5000 lines from the prototype's seven services as they start): counted.
+constexpr const char* kKeysPending = "No key material yet";
+
+std::atomic<mf::dds::EventSink*> g_security_events{nullptr};
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
  public:
@@ -37,13 +43,28 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
       if (entry.message.find(benign) != std::string::npos) return;
     if (entry.message.find(kSendDropped) != std::string::npos) return count_dropped_send();
     if (entry.message.find(kReceiveFailed) != std::string::npos) return count_receive_error(entry.message);
+    if (entry.message.find(kKeysPending) != std::string::npos) return count_keys_pending();
     const auto level = entry.kind == Log::Kind::Error ? spdlog::level::err
                        : entry.kind == Log::Kind::Warning ? spdlog::level::warn
                                                           : spdlog::level::debug;
-    spdlog::log(level, "fastdds [{}] {}", entry.context.category ? entry.context.category : "", entry.message);
+    const std::string category = entry.context.category ? entry.context.category : "";
+    spdlog::log(level, "fastdds [{}] {}", category, entry.message);
+    if (entry.kind == Log::Kind::Error && category.rfind("SECURITY", 0) == 0) report_security_error(entry.message);
   }
 
  private:
+  void report_security_error(const std::string& message) {
+    mf::dds::EventSink* events = g_security_events.load();
+    if (!events) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - security_window_ >= std::chrono::seconds(10)) security_window_ = now, security_reported_ = 0;
+    if (++security_reported_ > 10) return;
+    events->post({mf::dds::EventSeverity::kError, mf::dds::EventKind::kSecurity, "", "DDS Security: " + message, 1,
+                  -1, -1, 0});
+  }
+  std::chrono::steady_clock::time_point security_window_{};
+  int security_reported_ = 0;
+
   void count_dropped_send() {  // on Fast DDS's one logging thread
     ++dropped_;
     const auto now = std::chrono::steady_clock::now();
@@ -65,6 +86,17 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
     receive_errors_ = 0;
     receive_error_said_ = now;
   }
+  void count_keys_pending() {
+    ++keys_pending_;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - keys_pending_said_ < std::chrono::seconds(10)) return;
+    spdlog::info("fastdds: {} message(s) held back since the last such line: a peer's DDS Security keys had not "
+                 "arrived yet (its handshake was under way)", keys_pending_);
+    keys_pending_ = 0;
+    keys_pending_said_ = now;
+  }
+  uint64_t keys_pending_ = 0;
+  std::chrono::steady_clock::time_point keys_pending_said_{};
   uint64_t dropped_ = 0;
   std::chrono::steady_clock::time_point said_{};
   uint64_t receive_errors_ = 0;
@@ -79,6 +111,8 @@ void route_fastdds_log_to_spdlog(bool warnings) {
   Log::RegisterConsumer(std::make_unique<SpdlogConsumer>());
   Log::SetVerbosity(warnings ? Log::Kind::Warning : Log::Kind::Error);
 }
+
+void report_security_errors_to(mf::dds::EventSink* events) { g_security_events.store(events); }
 
 void quiet_fastdds_warnings() {
   using eprosima::fastdds::dds::Log;

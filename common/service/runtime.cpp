@@ -3,6 +3,7 @@
 #include "common/dds/reply_cache.hpp"
 
 #include "common/realtime/core_keep_awake.hpp"
+#include "common/security/security_dir.hpp"
 #include "common/realtime/memory_monitor_placement.hpp"
 #include "common/realtime/shared_memory_prefault.hpp"
 #include "common/realtime/spin_watch.hpp"
@@ -315,6 +316,8 @@ Runtime::~Runtime() {
   if (impl_ && impl_->state_writer) impl_->state_writer->dispose(impl_->state_msg);
   // The command reader's listener posts to the events (a commanding peer that leaves): it goes first.
   impl_.reset();
+  report_security_errors_to(nullptr);
+  if (participant_) participant_->set_event_sink(nullptr);
   events_.reset();
   participant_.reset();
 }
@@ -379,6 +382,8 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
   app.add_option("--dds-profile", opt.dds_profile, "participant profile (overrides the installation's)");
   app.add_option("--discovery-server", opt.discovery_server, "ip:port of a Fast DDS discovery server");
   app.add_option("--instance", opt.instance, "instance name shown in mf/service/state and events");
+  app.add_option("--security-dir", opt.security_dir,
+                 "DDS Security: the directory ./magfloor certs made; this service's identity is its instance name");
   if (add_options) add_options(app);
   try {
     app.parse(argc, argv);
@@ -428,8 +433,11 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     popt.qos_file = opt.qos_file;
     popt.name = rt->instance_;
     popt.discovery_server = opt.discovery_server.empty() ? net.discovery_server() : opt.discovery_server;
+    popt.security_dir = mf::security::security_dir_for(rt->installation_, rt->config_file_, opt.security_dir);
     rt->participant_ = std::make_unique<mf::dds::Participant>(popt);
     rt->events_ = std::make_unique<mf::dds::EventPublisher>(*rt->participant_, rt->instance_);
+    rt->participant_->set_event_sink(rt->events_.get());
+    report_security_errors_to(rt->events_.get());
     auto& impl = *rt->impl_;
     impl.state_writer = std::make_unique<mf::dds::Writer<mf::msg::ServiceStatePubSubType>>(*rt->participant_,
                                                                                             mf::dds::kServiceStateTopic);
@@ -442,8 +450,9 @@ int Runtime::main(int argc, char** argv, const std::string& service_name,
     impl.state_msg.installation(mf::translate::bounded(rt->installation_.name(), 64));
     impl.state_msg.host(mf::translate::bounded(hostname(), 64));
     impl.state_msg.pid(static_cast<int32_t>(getpid()));
-    spdlog::info("{} on DDS domain {} ({}), installation {} from {}",
-                 rt->instance_, popt.domain_id, popt.profile, rt->installation_.name(), rt->config_file_);
+    spdlog::info("{} on DDS domain {} ({}{}), installation {} from {}", rt->instance_, popt.domain_id, popt.profile,
+                 popt.security_dir.empty() ? "" : ", DDS Security with " + popt.security_dir,
+                 rt->installation_.name(), rt->config_file_);
   } catch (const std::exception& e) {
     spdlog::error("DDS set-up failed, nothing started: {}", e.what());
     return 1;

@@ -37,6 +37,7 @@ struct ServiceOptions {
   std::string dds_profile;        // overrides network.participant_profile
   std::string discovery_server;   // overrides network.discovery_server
   std::string instance;           // defaults to the service name
+  std::string security_dir;       // DDS Security on with this directory (overrides network.security)
 };
 
 class Runtime;

@@ -41,6 +41,7 @@ constexpr KindPair kKinds[] = {
     {mf::dds::EventKind::kModeChange, mf::msg::EVENT_MODE_CHANGE, "mode-change"},
     {mf::dds::EventKind::kCommandRefused, mf::msg::EVENT_COMMAND_REFUSED, "command-refused"},
     {mf::dds::EventKind::kConfigError, mf::msg::EVENT_CONFIG_ERROR, "config-error"},
+    {mf::dds::EventKind::kSecurity, mf::msg::EVENT_SECURITY, "security"},
 };
 }  // namespace
 

@@ -85,6 +85,26 @@
       </rtps>
     </participant>
 
+    <!-- Deployment across hosts on a plant network, with DDS Security (issue 20): as magfloor_lan, and every
+         participant authenticates (PKI-DH), is let in and may publish and subscribe only as the signed permissions
+         grant, and its topics are protected as the signed governance says (deploy/README.md, "Security"). The
+         identity's files come from the installation's network.security or a service's security-dir option; a
+         participant with this profile and no security directory refuses to start. -->
+    <participant profile_name="magfloor_secure">
+      <rtps>
+        <userTransports><transport_id>magfloor_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <propertiesPolicy><properties>
+          <property><name>dds.sec.auth.plugin</name><value>builtin.PKI-DH</value></property>
+          <property><name>dds.sec.access.plugin</name><value>builtin.Access-Permissions</value></property>
+          <property><name>dds.sec.crypto.plugin</name><value>builtin.AES-GCM-GMAC</value></property>
+        </properties></propertiesPolicy>
+        <builtin>
+          <discovery_config><leaseDuration><sec>4</sec></leaseDuration><leaseAnnouncement><sec>1</sec></leaseAnnouncement></discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- Large floors: a client of a Fast DDS discovery server (fast-discovery-server -i 0). The server address
          below is the local default; services take the real one from the installation or the discovery-server option. -->
     <participant profile_name="magfloor_discovery_client">

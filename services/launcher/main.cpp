@@ -40,6 +40,8 @@ struct Running {
   pid_t pid;
 };
 
+constexpr std::chrono::milliseconds kSecureStartSpacing{300};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   std::string bin_dir = own_dir();
   std::string log_level = "info";
   std::optional<uint32_t> domain;
+  std::string security_dir;
   CLI::App app{"Start a MagFloor installation locally, on the simulated plant"};
   app.add_option("--installation", installation, "installation name in deploy/config/")->capture_default_str();
   app.add_option("--config", config_file, "installation file (overrides --installation)");
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "log level of every service")->capture_default_str();
   app.add_option("--root", root, "MagFloor source tree (for deploy/config)");
   app.add_option("--bin-dir", bin_dir, "where the service executables are")->capture_default_str();
+  app.add_option("--security-dir", security_dir,
+                 "DDS Security on, with the directory ./magfloor certs init made (every service's --security-dir)");
   CLI11_PARSE(app, argc, argv);
 
   mf::config::Installation inst;
@@ -72,7 +77,8 @@ int main(int argc, char** argv) {
   }
   if (!domain) domain = mf::config::domain_from_environment();
   const uint32_t domain_id = domain.value_or(inst.network().domain_id());
-  const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level});
+  if (!security_dir.empty()) security_dir = std::filesystem::absolute(security_dir).string();
+  const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level, security_dir});
   auto lock = mf::launch::DomainLock::acquire(domain_id, {getpid(), inst.name(), config_file});
   if (!lock) {
     const auto owner = mf::launch::DomainLock::owner(domain_id);
@@ -103,6 +109,10 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> args{exe};
     args.insert(args.end(), spec.args.begin(), spec.args.end());
+    // With DDS Security, services started together left an endpoint pair of two of them unmatched for good, 3 starts
+    // in 21 (Fast DDS 2.9.1; the controller's pose reader and fusion's writer, say: each discovered the other, and
+    // the pair never got past its crypto-token exchange). A third of a second between starts: 0 in 20.
+    if (!security_dir.empty() && !running.empty()) std::this_thread::sleep_for(kSecureStartSpacing);
     try {
       running.push_back({spec, mf::launch::spawn_process(args, {"", true})});
     } catch (const std::exception& e) {
@@ -112,7 +122,8 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("MagFloor %s up on DDS domain %u (%s)\n", inst.name().c_str(), domain_id, config_file.c_str());
+  std::printf("MagFloor %s up on DDS domain %u (%s)%s\n", inst.name().c_str(), domain_id, config_file.c_str(),
+              security_dir.empty() ? "" : (", DDS Security with " + security_dir).c_str());
   std::printf("  loops on CPU %s (%s)\n", cores.cpus.c_str(), cores.why.c_str());
   for (const auto& r : running) std::printf("  %-16s pid %d\n", r.spec.instance.c_str(), r.pid);
   if (!not_built.empty()) {

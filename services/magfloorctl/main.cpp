@@ -89,6 +89,7 @@ std::unique_ptr<mf::dds::Participant> make_participant(uint32_t domain) {
   p.domain_id = domain;
   p.name = "magfloorctl/" + std::to_string(getpid());
   p.tool = true;  // shares no memory with the services (participant.hpp)
+  mf::dds::use_tool_identity(p, "magfloorctl");
   if (const char* profile = std::getenv("MAGFLOOR_DDS_PROFILE"); profile && *profile) p.profile = profile;
   if (const char* server = std::getenv("MAGFLOOR_DISCOVERY_SERVER"); server && *server) p.discovery_server = server;
   return std::make_unique<mf::dds::Participant>(p);

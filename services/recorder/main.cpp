@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_flag("--on-run", options.on_run, "record only while the planner's log_run is set, one directory per run");
   app.add_option("--max-file-mb", max_file_mb, "rotate a topic's file past this size")->capture_default_str();
   app.add_option("--format", options.format, "file format (csv)")->capture_default_str();
-  mf::service::add_dds_options(app, options.observer.participant);
+  mf::service::add_dds_options(app, options.observer.participant, "recorder");
   app.add_option("--report", report_s, "seconds between progress lines (0: only at the end)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   signal(SIGINT, on_signal);

@@ -269,7 +269,7 @@ int interactive(Session& session) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"magfloor-spy: participants, topics, rates, health and samples of a MagFloor DDS domain"};
-  mf::service::add_dds_options(app, o.participant);
+  mf::service::add_dds_options(app, o.participant, "spy");
   app.add_option("--topics", o.topics, "only these topics: comma-separated globs");
   app.add_option("--where", o.where, "only samples matching this expression");
   app.add_flag("--json", o.json, "JSON output");

@@ -1,6 +1,8 @@
 // A helper process for the DDS tests: echoes every contract topic, publishes a stream, or watches one.
 //   mf-dds-peer echo DOMAIN
 //   mf-dds-peer publish-targets DOMAIN [SECTIONS]     CoilTargets at 1 kHz for sections 0..SECTIONS-1
+//   mf-dds-peer intrude-targets DOMAIN [SECTIONS]     the same, numbered from kIntruderCycle: an amplifier that
+//                                                     applied one reports that cycle (security_test)
 //   mf-dds-peer watch-targets DOMAIN                  a reader with deadline, reporting on mf/events
 //   mf-dds-peer publish-poses DOMAIN                  MoverPose for movers 0 and 1 as fast as it can write
 //   mf-dds-peer announce-shm DOMAIN PORT              a participant on shared memory alone that announces itself
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -62,15 +65,19 @@ int run_echo(mf::dds::Participant& p) {
   return 0;
 }
 
-int run_publish_targets(mf::dds::Participant& p, int sections) {
+constexpr uint64_t kIntruderCycle = 1'000'000'000'000;  // far past any controller's cycle count
+
+int run_publish_targets(mf::dds::Participant& p, int sections, uint64_t first_cycle) {
   mf::dds::Writer<mf::msg::CoilTargetsPubSubType> writer(p, mf::dds::kCoilTargetsTopic);
   mf::msg::CoilTargets sample;
   mf::testing::fill(sample, 0);
-  std::printf("publishing\n");
+  std::ostringstream guid;
+  guid << p.get()->guid().guidPrefix;
+  std::printf("publishing as participant %s\n", guid.str().c_str());
   std::fflush(stdout);
   auto next = std::chrono::steady_clock::now();
   for (uint64_t cycle = 0; !g_stop; ++cycle) {
-    sample.cycle(cycle);
+    sample.cycle(first_cycle + cycle);
     for (int s = 0; s < sections; ++s) {
       // A pattern of its own for every section: 0.1 A * (section + 1) + 1 mA * coil.
       sample.section_id(static_cast<uint16_t>(s));
@@ -159,7 +166,7 @@ int run_announce_shm(uint32_t domain, uint32_t port) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|watch-targets|publish-poses DOMAIN [SECTIONS] | announce-shm DOMAIN PORT\n");
+    std::fprintf(stderr, "usage: mf-dds-peer echo|publish-targets|intrude-targets|watch-targets|publish-poses DOMAIN [SECTIONS] | announce-shm DOMAIN PORT\n");
     return 2;
   }
   signal(SIGTERM, on_signal);
@@ -171,16 +178,23 @@ int main(int argc, char** argv) {
   options.domain_id = static_cast<uint32_t>(std::atoi(argv[2]));
   options.name = "peer/" + mode;
   if (const char* profile = std::getenv("MAGFLOOR_TEST_DDS_PROFILE"); profile && *profile) options.profile = profile;
-  mf::dds::Participant participant(options);
-  if (mode == "echo") return run_echo(participant);
-  if (mode == "publish-targets") {
-    // It stands in for the controller: scheduled like one (common/realtime/thread_policy.hpp).
-    mf::realtime::ThreadPolicy::instance().settle_unplaced();
-    mf::realtime::ThreadPolicy::instance().enter("peer-targets", mf::realtime::ThreadClass::kLoop);
-    return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1);
+  mf::dds::use_tool_identity(options, "tests");
+  try {
+    mf::dds::Participant participant(options);
+    if (mode == "echo") return run_echo(participant);
+    if (mode == "publish-targets" || mode == "intrude-targets") {
+      // It stands in for the controller: scheduled like one (common/realtime/thread_policy.hpp).
+      mf::realtime::ThreadPolicy::instance().settle_unplaced();
+      mf::realtime::ThreadPolicy::instance().enter("peer-targets", mf::realtime::ThreadClass::kLoop);
+      return run_publish_targets(participant, argc > 3 ? std::atoi(argv[3]) : 1,
+                                 mode == "intrude-targets" ? kIntruderCycle : 0);
+    }
+    if (mode == "watch-targets") return run_watch_targets(participant);
+    if (mode == "publish-poses") return run_publish_poses(participant);
+  } catch (const mf::dds::DdsError& e) {
+    std::fprintf(stderr, "mf-dds-peer: %s\n", e.what());
+    return 1;
   }
-  if (mode == "watch-targets") return run_watch_targets(participant);
-  if (mode == "publish-poses") return run_publish_poses(participant);
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
   return 2;
 }

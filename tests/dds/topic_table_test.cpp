@@ -37,7 +37,7 @@ TEST(TopicTable, ListsExactlyTheTopicsTheCodeUses) {
   std::set<std::string> listed;
   for (const auto& t : table.topic()) {
     EXPECT_TRUE(listed.insert(t.name()).second) << t.name() << " listed twice";
-    EXPECT_FALSE(t.writer().empty()) << t.name();
+    EXPECT_GT(t.writers_size(), 0) << t.name();
     EXPECT_GT(t.readers_size(), 0) << t.name();
     EXPECT_FALSE(t.rate().empty()) << t.name();
   }

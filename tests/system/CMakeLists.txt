@@ -38,3 +38,10 @@ set_tests_properties(readme_test PROPERTIES FIXTURES_REQUIRED magnetics_table)
 # A service's shared-memory listener made to spin (Fast DDS 2.9), found and put aside (issue 26).
 magfloor_gtest(transport_spin_test SOURCES transport_spin_test.cpp DEPS magfloor_test_support LABELS system TIMEOUT 120)
 add_dependencies(transport_spin_test magfloor-supervisor magfloorctl mf-dds-peer)
+
+# The prototype with DDS Security on, and the participants that must not get in or must not write (issue 20).
+magfloor_gtest(security_system_test SOURCES security_test.cpp DEPS magfloor_test_support LABELS system TIMEOUT 400)
+add_dependencies(security_system_test magfloor-launch magfloor-supervisor magfloorctl magfloor-spy magfloor-sim
+  magfloor-amplifier magfloor-camera-gw magfloor-pose-fusion magfloor-controller magfloor-planner magfloor-security
+  mf-dds-peer)
+set_tests_properties(security_system_test PROPERTIES FIXTURES_REQUIRED magnetics_table)

@@ -118,6 +118,13 @@ const std::map<std::string, Expectation>& expectations() {
       {"./magfloor spy mismatches", {RunAs::kOnce, 0, R"(^0 incompatible writer-reader pair\(s\))"}},
       {"./magfloor record --topics 'mf/pose,mf/controller/*' --out rec/",
        {RunAs::kInterrupt, 0, R"(^mf/pose: \d+ samples written, 0 dropped)"}},
+      {"./magfloor certs init --out security",
+       {RunAs::kOnce, 0, R"(^made the CAs and 12 identities for prototype64-camera in /\S+/security )"}},
+      {"./magfloor certs issue spy/alice-laptop --dir security",
+       {RunAs::kOnce, 0, R"(^issued spy/alice-laptop: \S+/identities/spy\.alice-laptop/cert\.pem, key )"}},
+      {"./magfloor certs list --dir security", {RunAs::kOnce, 0, R"(^controller/0 +controller +notAfter=)"}},
+      {"./magfloor certs revoke spy/alice-laptop --dir security",
+       {RunAs::kOnce, 0, R"(^revoked spy/alice-laptop: listed in \S+/identity_crl\.pem)"}},
   };
   return m;
 }

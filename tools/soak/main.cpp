@@ -187,6 +187,7 @@ class Soak {
     // sat preempted on the loops' core, and a loop waiting on that transport thread would wait too (traced: camera-gw's
     // datagram thread held 2.3 ms so, a 3.3 ms pose gap).
     p.tool = true;
+    mf::dds::use_tool_identity(p, "magfloor-soak");
     return p;
   }
 

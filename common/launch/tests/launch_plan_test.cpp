@@ -17,7 +17,7 @@ int count(const std::vector<ProcessSpec>& plan, const std::string& exe) {
 }
 
 TEST(LaunchPlan, MagFloorRunsOneAmplifierPerSection) {
-  const auto plan = launch_plan(load("magfloor-camera"), {"/x.textproto", 12, "debug"});
+  const auto plan = launch_plan(load("magfloor-camera"), {"/x.textproto", 12, "debug", ""});
   EXPECT_EQ(count(plan, "magfloor-amplifier"), 8);
   EXPECT_EQ(count(plan, "magfloor-camera-gw"), 1);
   EXPECT_EQ(count(plan, "magfloor-laser-gw"), 0);
@@ -30,7 +30,7 @@ TEST(LaunchPlan, MagFloorRunsOneAmplifierPerSection) {
 }
 
 TEST(LaunchPlan, LaserInstallationRunsTheLaserGateway) {
-  const auto plan = launch_plan(load("prototype64-laser"), {"/y", 0, "info"});
+  const auto plan = launch_plan(load("prototype64-laser"), {"/y", 0, "info", ""});
   EXPECT_EQ(count(plan, "magfloor-amplifier"), 1);
   EXPECT_EQ(count(plan, "magfloor-laser-gw"), 1);
   EXPECT_EQ(count(plan, "magfloor-camera-gw"), 0);
@@ -38,12 +38,23 @@ TEST(LaunchPlan, LaserInstallationRunsTheLaserGateway) {
 }
 
 TEST(LaunchPlan, AmplifiersStartBeforeControllersSoControllersStopFirst) {
-  const auto plan = launch_plan(load("prototype64-camera"), {"/z", 0, "info"});
+  const auto plan = launch_plan(load("prototype64-camera"), {"/z", 0, "info", ""});
   auto pos = [&](const std::string& exe) {
     return std::find_if(plan.begin(), plan.end(), [&](const auto& p) { return p.executable == exe; }) - plan.begin();
   };
   EXPECT_LT(pos("magfloor-amplifier"), pos("magfloor-controller"));
   EXPECT_LT(pos("magfloor-sim"), pos("magfloor-amplifier"));
+}
+
+TEST(LaunchPlan, ASecurityDirectoryGoesToEveryService) {
+  for (const auto& p : launch_plan(load("prototype64-camera"), {"/z", 0, "info", "/etc/magfloor/security"})) {
+    const auto at = std::find(p.args.begin(), p.args.end(), "--security-dir");
+    ASSERT_NE(at, p.args.end()) << p.instance;
+    ASSERT_NE(at + 1, p.args.end());
+    EXPECT_EQ(*(at + 1), "/etc/magfloor/security") << p.instance;
+  }
+  for (const auto& p : launch_plan(load("prototype64-camera"), {"/z", 0, "info", ""}))
+    EXPECT_EQ(std::find(p.args.begin(), p.args.end(), "--security-dir"), p.args.end()) << p.instance;
 }
 
 }  // namespace
