@@ -22,7 +22,8 @@ inline void add_dds_options(CLI::App& app, dds::ParticipantOptions& o, const std
   app.add_option("--discovery-server", o.discovery_server, "ip:port of a discovery server ($MAGFLOOR_DISCOVERY_SERVER)");
   dds::use_tool_identity(o, role);
   if (o.identity.empty()) o.identity = role;
-  app.add_option("--security-dir", o.security_dir, "DDS Security: the floor's security directory ($MAGFLOOR_SECURITY_DIR)");
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security: the floor's security directory ($MAGFLOOR_SECURITY_DIR)");
   app.add_option("--identity", o.identity, "DDS Security: this tool's identity ($MAGFLOOR_IDENTITY)")
       ->capture_default_str();
 }

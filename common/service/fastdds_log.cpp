@@ -90,8 +90,11 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
     ++keys_pending_;
     const auto now = std::chrono::steady_clock::now();
     if (now - keys_pending_said_ < std::chrono::seconds(10)) return;
-    spdlog::info("fastdds: {} message(s) held back since the last such line: a peer's DDS Security keys had not "
-                 "arrived yet (its handshake was under way)", keys_pending_);
+    spdlog::info("fastdds: {} message(s) to a peer whose DDS Security keys had not arrived yet held back{}",
+                 keys_pending_,
+                 keys_pending_said_ == std::chrono::steady_clock::time_point{}
+                     ? " (its handshake under way; counted, and said every 10 s at most while it lasts)"
+                     : " since the last such line");
     keys_pending_ = 0;
     keys_pending_said_ = now;
   }

@@ -183,7 +183,8 @@ void keep_cores_awake(Runtime::Impl& impl) {
   impl.next_keep_awake_ns = now + 1'000'000'000;
   auto& policy = mf::realtime::ThreadPolicy::instance();
   if (!mf::realtime::CoreKeepAwake::enabled_by_environment() || !policy.realtime_permitted()) return;
-  const auto cores = mf::realtime::cores_to_keep_awake(policy.realtime_cpus(), static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+  const int host_cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  const auto cores = mf::realtime::cores_to_keep_awake(policy.realtime_cpus(), host_cpus);
   if (cores.empty() && !impl.keep_awake_none_logged) {
     spdlog::info("no keep-awake spinner: the real-time cores are every CPU of this host "
                  "(common/realtime/core_keep_awake.hpp)");

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   if (!domain) domain = mf::config::domain_from_environment();
   const uint32_t domain_id = domain.value_or(inst.network().domain_id());
   if (!security_dir.empty()) security_dir = std::filesystem::absolute(security_dir).string();
+  const bool secure = !security_dir.empty() || inst.network().security().enabled();
   const auto plan = mf::launch::launch_plan(inst, {config_file, domain_id, log_level, security_dir});
   auto lock = mf::launch::DomainLock::acquire(domain_id, {getpid(), inst.name(), config_file});
   if (!lock) {
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
     // With DDS Security, services started together left an endpoint pair of two of them unmatched for good, 3 starts
     // in 21 (Fast DDS 2.9.1; the controller's pose reader and fusion's writer, say: each discovered the other, and
     // the pair never got past its crypto-token exchange). A third of a second between starts: 0 in 20.
-    if (!security_dir.empty() && !running.empty()) std::this_thread::sleep_for(kSecureStartSpacing);
+    if (secure && !running.empty()) std::this_thread::sleep_for(kSecureStartSpacing);
     try {
       running.push_back({spec, mf::launch::spawn_process(args, {"", true})});
     } catch (const std::exception& e) {

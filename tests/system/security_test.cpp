@@ -55,8 +55,9 @@ std::string read_file(const std::string& path) {
 
 // The count of feedback samples in which the amplifier reports applying an intruder's targets, and of all read.
 std::pair<int, int> intruder_cycles_applied(const std::string& dir) {
-  const auto feedback = run(as(dir, "spy", {bin_path("magfloor-spy"), "--domain", domain(), "--json", "--count", "400",
-                                            "show", "mf/coil_feedback"}));
+  // A spy's discovery takes the handshakes too: it waits up to 10 s for the topic.
+  const auto feedback = run(as(dir, "spy", {bin_path("magfloor-spy"), "--domain", domain(), "--wait", "10", "--json",
+                                            "--count", "400", "show", "mf/coil_feedback"}));
   int samples = 0, intruder = 0;
   const std::regex applied(R"re("applied_target_cycle"\s*:\s*(\d+))re");
   for (auto it = std::sregex_iterator(feedback.output.begin(), feedback.output.end(), applied);
@@ -230,8 +231,8 @@ TEST_F(SecureFloor, ACaptureOfThePoseStreamShowsNoPlaintextPose) {
   const std::string pcap = dir() + "_capture.pcap";
   Process tcpdump({"/usr/bin/tcpdump", "-i", "lo", "-U", "-w", pcap, "udp"});
   ASSERT_TRUE(tcpdump.wait_for_output("listening on lo", 10s)) << tcpdump.output();
-  const auto poses = run(as(dir(), "spy", {bin_path("magfloor-spy"), "--domain", domain(), "--json", "--count", "300",
-                                           "show", "mf/pose"}));
+  const auto poses = run(as(dir(), "spy", {bin_path("magfloor-spy"), "--domain", domain(), "--wait", "10", "--json",
+                                           "--count", "300", "show", "mf/pose"}));
   std::this_thread::sleep_for(500ms);
   tcpdump.signal(SIGINT);
   ASSERT_NE(tcpdump.wait(10s), -1);

@@ -19,8 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string run(const std::string& command) {
-  const std::string full = "MAGFLOOR_BIN_DIR=" MAGFLOOR_BIN_DIR " " MAGFLOOR_SOURCE_ROOT "/tools/security/magfloor-certs " +
-                           command + " 2>&1";
+  const std::string full =
+      "MAGFLOOR_BIN_DIR=" MAGFLOOR_BIN_DIR " " MAGFLOOR_SOURCE_ROOT "/tools/security/magfloor-certs " + command + " 2>&1";
   FILE* pipe = ::popen(full.c_str(), "r");
   std::string out;
   char buffer[512];
@@ -89,7 +89,8 @@ TEST_F(IdentityCheck, ATamperedPermissionsFileIsRefused) {
   SecurityFiles f = files_in(dir(), "spy");
   f.permissions = tampered;
   const std::string why = refusal_of(f, "spy");
-  EXPECT_NE(why.find(tampered + ": its signature does not verify against the permissions CA"), std::string::npos) << why;
+  EXPECT_NE(why.find(tampered + ": its signature does not verify against the permissions CA"), std::string::npos)
+      << why;
 }
 
 TEST_F(IdentityCheck, AnExpiredCertificateIsRefused) {
