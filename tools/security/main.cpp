@@ -35,15 +35,15 @@ std::string utc_text(std::time_t t) {
   return text;
 }
 
-// The tools every installation's operators and observers use.
-constexpr const char* kToolIdentities[] = {"magfloorctl", "hmi", "spy", "recorder", "magfloor-soak"};
-
+// Its services' instances, then one identity per tool role (the operators' and the observers'; the test suite
+// issues its own "tests" identities).
 std::vector<std::string> identities_of(const std::string& installation) {
   const auto file = mf::config::find_installation(installation, mf::config::default_config_dirs());
   const auto plan = mf::launch::launch_plan(mf::config::load_installation_file(file.string()), {});
   std::vector<std::string> names;
   for (const auto& p : plan) names.push_back(p.instance);
-  for (const char* tool : kToolIdentities) names.emplace_back(tool);
+  for (const auto& role : mf::security::known_roles())
+    if (role.kind != mf::security::RoleKind::kService && std::string(role.name) != "tests") names.emplace_back(role.name);
   return names;
 }
 
