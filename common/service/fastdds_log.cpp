@@ -33,6 +33,28 @@ constexpr const char* kReceiveFailed = "Error receiving data";
 // second of each handshake (about 5000 lines from the prototype's seven services as they start): counted.
 constexpr const char* kKeysPending = "No key material yet";
 
+// A message Fast DDS logs once per occurrence, counted instead, its line said at most once per `period`.
+class CountedLine {
+ public:
+  explicit CountedLine(std::chrono::seconds period) : period_(period) {}
+  // One more. When `period` has passed since the last line: say(how many since it, this one included; whether this
+  // is the first line).
+  template <class Say>
+  void add(const Say& say) {
+    ++count_;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - said_ < period_) return;
+    say(count_, said_ == std::chrono::steady_clock::time_point{});
+    count_ = 0;
+    said_ = now;
+  }
+
+ private:
+  std::chrono::seconds period_;
+  uint64_t count_ = 0;
+  std::chrono::steady_clock::time_point said_{};
+};
+
 std::atomic<mf::dds::EventSink*> g_security_events{nullptr};
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
@@ -66,44 +88,29 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
   int security_reported_ = 0;
 
   void count_dropped_send() {  // on Fast DDS's one logging thread
-    ++dropped_;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - said_ < std::chrono::seconds(1)) return;
-    spdlog::warn("fastdds: {} UDP datagram(s) dropped since the last such line: the socket's send buffer was full "
-                 "(a peer that does not answer, its datagrams waiting for ARP?)", dropped_);
-    dropped_ = 0;
-    said_ = now;
+    dropped_.add([](uint64_t n, bool) {
+      spdlog::warn("fastdds: {} UDP datagram(s) dropped since the last such line: the socket's send buffer was full "
+                   "(a peer that does not answer, its datagrams waiting for ARP?)", n);
+    });
   }
   // The shared-memory listener's complaint, said once per 10 s with a count: a listener that spins on a message it
   // cannot read (common/realtime/spin_watch.hpp) logs it at every turn, hundreds of thousands of lines.
   void count_receive_error(const std::string& message) {
-    ++receive_errors_;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - receive_error_said_ < std::chrono::seconds(10)) return;
-    if (receive_errors_ > 1)
-      spdlog::warn("fastdds: {} more shared-memory receive errors since the last such line", receive_errors_ - 1);
-    spdlog::warn("fastdds: {}", message);
-    receive_errors_ = 0;
-    receive_error_said_ = now;
+    receive_errors_.add([&](uint64_t n, bool) {
+      if (n > 1) spdlog::warn("fastdds: {} more shared-memory receive errors since the last such line", n - 1);
+      spdlog::warn("fastdds: {}", message);
+    });
   }
   void count_keys_pending() {
-    ++keys_pending_;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - keys_pending_said_ < std::chrono::seconds(10)) return;
-    spdlog::info("fastdds: {} message(s) to a peer whose DDS Security keys had not arrived yet held back{}",
-                 keys_pending_,
-                 keys_pending_said_ == std::chrono::steady_clock::time_point{}
-                     ? " (its handshake under way; counted, and said every 10 s at most while it lasts)"
-                     : " since the last such line");
-    keys_pending_ = 0;
-    keys_pending_said_ = now;
+    keys_pending_.add([](uint64_t n, bool first) {
+      spdlog::info("fastdds: {} message(s) to a peer whose DDS Security keys had not arrived yet held back{}", n,
+                   first ? " (its handshake under way; counted, and said every 10 s at most while it lasts)"
+                         : " since the last such line");
+    });
   }
-  uint64_t keys_pending_ = 0;
-  std::chrono::steady_clock::time_point keys_pending_said_{};
-  uint64_t dropped_ = 0;
-  std::chrono::steady_clock::time_point said_{};
-  uint64_t receive_errors_ = 0;
-  std::chrono::steady_clock::time_point receive_error_said_{};
+  CountedLine dropped_{std::chrono::seconds(1)};
+  CountedLine receive_errors_{std::chrono::seconds(10)};
+  CountedLine keys_pending_{std::chrono::seconds(10)};
 };
 
 }  // namespace
