@@ -13,9 +13,7 @@ CtlResult run_ctl(std::vector<std::string> args, int timeout_s, std::chrono::mil
   argv.insert(argv.end(), args.begin(), args.end());
   argv.insert(argv.end(), {"--domain", std::to_string(test_domain_id())});
   if (timeout_s > 0) argv.insert(argv.end(), {"--timeout", std::to_string(timeout_s)});
-  Process p(argv);
-  const int status = p.wait(wait);
-  return {status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
+  return run_to_exit(argv, wait);
 }
 
 CtlResult run_ctl_idempotent(const std::vector<std::string>& args, int timeout_s, std::chrono::milliseconds wait,

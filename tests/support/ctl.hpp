@@ -4,12 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/process.hpp"
+
 namespace mf::testing {
 
-struct CtlResult {
-  int exit_code;  // -1 if it did not exit within `wait`
-  std::string output;
-};
+using CtlResult = Finished;  // exit_code -1 if it did not exit within `wait`
 
 // `timeout_s` > 0 adds --timeout (seconds magfloorctl waits for answers); `wait` bounds the whole run. `prefix`
 // runs it elsewhere (a test bed host: TestBed::on's ip netns exec ... env ...).

@@ -105,4 +105,10 @@ void clean_dds_shared_memory() { mf::launch::clean_stale_shared_memory(); }
 std::string bin_path(const std::string& name) { return std::string(MAGFLOOR_BIN_DIR) + "/" + name; }
 std::string test_bin_path(const std::string& name) { return std::string(MAGFLOOR_TEST_BIN_DIR) + "/" + name; }
 
+Finished run_to_exit(std::vector<std::string> argv, std::chrono::milliseconds timeout) {
+  Process p(std::move(argv));
+  const int status = p.wait(timeout);
+  return {status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output(), status == -1};
+}
+
 }  // namespace mf::testing

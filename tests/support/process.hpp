@@ -39,6 +39,15 @@ class Process {
   std::string log_path_;
 };
 
+// What a process run to its end said: its exit code (-1: ended by a signal, or still running at the timeout) and
+// everything it printed. `timed_out`: it was still running, and was stopped.
+struct Finished {
+  int exit_code = -1;
+  std::string output;
+  bool timed_out = false;
+};
+Finished run_to_exit(std::vector<std::string> argv, std::chrono::milliseconds timeout);
+
 // A DDS domain id for this test process, so that tests running side by side do not see each other.
 unsigned test_domain_id();
 

@@ -28,16 +28,10 @@ constexpr uint64_t kIntruderCycle = 1'000'000'000'000;  // mf-dds-peer intrude-t
 
 std::string domain() { return std::to_string(test_domain_id()); }
 
-struct Run {
-  int exit_code;
-  std::string output;
-};
-
-Run run(std::vector<std::string> argv, std::chrono::milliseconds timeout = 60s) {
-  Process p(std::move(argv));
-  const int status = p.wait(timeout);
-  EXPECT_NE(status, -1) << "did not finish: " << p.output();
-  return {status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
+Finished run(std::vector<std::string> argv, std::chrono::milliseconds timeout = 60s) {
+  auto r = run_to_exit(std::move(argv), timeout);
+  EXPECT_FALSE(r.timed_out) << "did not finish: " << r.output;
+  return r;
 }
 
 std::string certs() { return std::string(MAGFLOOR_SOURCE_ROOT) + "/tools/security/magfloor-certs"; }
@@ -84,7 +78,7 @@ void sign_permissions(const std::string& table_file, const std::string& identity
 }
 
 // The prototype's amplifier started with the security directory `dir`, to its exit.
-Run start_amplifier(const std::string& dir) {
+Finished start_amplifier(const std::string& dir) {
   return run({bin_path("magfloor-amplifier"), "--installation", "prototype64-camera", "--domain", domain(),
               "--instance", "amplifier/0", "--section", "0", "--security-dir", dir},
              30s);

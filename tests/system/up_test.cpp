@@ -21,16 +21,10 @@ using namespace std::chrono_literals;
 
 std::string domain() { return std::to_string(test_domain_id()); }
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result run(std::vector<std::string> argv, std::chrono::milliseconds timeout = 20s) {
-  Process p(std::move(argv));
-  const int status = p.wait(timeout);
-  EXPECT_NE(status, -1) << "did not finish: " << p.output();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, p.output()};
+Finished run(std::vector<std::string> argv, std::chrono::milliseconds timeout = 20s) {
+  auto r = run_to_exit(std::move(argv), timeout);
+  EXPECT_FALSE(r.timed_out) << "did not finish: " << r.output;
+  return r;
 }
 
 CtlResult ctl(std::vector<std::string> args) {
